@@ -1,0 +1,1 @@
+//! The emulated HERA Image Processing Unit.

@@ -1,0 +1,4 @@
+fn main() {
+    eprintln!("ipu: not yet wired");
+    std::process::exit(2);
+}

@@ -1,0 +1,1 @@
+//! The ground and test side of the HERA IPU: image I/O, scene generation, campaigns, the client library.

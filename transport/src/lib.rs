@@ -1,0 +1,1 @@
+//! SpaceWire over TCP: the only crate that touches sockets and frames.
