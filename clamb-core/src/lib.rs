@@ -7,9 +7,11 @@
 //! The crate is synchronous and deterministic, does no I/O and knows nothing of packets.
 //! Work buffers and FFT plans are made once per geometry; processing a frame allocates nothing.
 
+pub mod cancel;
 pub mod geometry;
 pub mod image;
 
+pub use cancel::CancelToken;
 pub use geometry::Vec3;
 pub use image::{BitDepth, GrayImage, ImageError};
 
