@@ -1,1 +1,2 @@
 //! The ground and test side of the HERA IPU: image I/O, scene generation, campaigns, the client library.
+pub mod imageio;
