@@ -54,7 +54,7 @@ impl GrayImage {
         if width == 0 || height == 0 {
             return Err(ImageError::Empty { width, height });
         }
-        let expected = width.checked_mul(height).unwrap_or(usize::MAX);
+        let expected = width.saturating_mul(height);
         if pixels.len() != expected {
             return Err(ImageError::WrongPixelCount {
                 width,
@@ -63,10 +63,10 @@ impl GrayImage {
                 actual: pixels.len(),
             });
         }
-        if bit_depth == BitDepth::Eight {
-            if let Some(&value) = pixels.iter().find(|&&v| v > u8::MAX as u16) {
-                return Err(ImageError::ValueOutOfRange { value });
-            }
+        if bit_depth == BitDepth::Eight
+            && let Some(&value) = pixels.iter().find(|&&v| v > u8::MAX as u16)
+        {
+            return Err(ImageError::ValueOutOfRange { value });
         }
         Ok(Self {
             width,
