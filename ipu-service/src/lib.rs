@@ -1,1 +1,4 @@
 //! The emulated HERA Image Processing Unit.
+
+pub mod store;
+pub mod worker;

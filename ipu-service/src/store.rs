@@ -1,0 +1,100 @@
+//! The image store: images uploaded through large-packet uplink (ST[13]) wait here under their
+//! transaction ID (= image ID, ICD section 3) until deleted or replaced. It has a fixed number of
+//! slots, so memory stays bounded whatever clients send; a full store is a "busy" failure.
+
+use std::collections::BTreeMap;
+use std::sync::Arc;
+
+use clamb_core::GrayImage;
+
+/// One stored image with the acquisition time its record carried (CUC coarse seconds, fine).
+#[derive(Debug, Clone)]
+pub struct StoredImage {
+    pub image: Arc<GrayImage>,
+    pub acquisition_time: (u32, u16),
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
+pub enum StoreError {
+    #[error("all {slots} image slots are in use")]
+    Full { slots: usize },
+    #[error("no image with ID {0}")]
+    NoSuchImage(u16),
+}
+
+#[derive(Debug)]
+pub struct ImageStore {
+    slots: usize,
+    images: BTreeMap<u16, StoredImage>,
+}
+
+impl ImageStore {
+    pub fn new(slots: usize) -> Self {
+        Self {
+            slots,
+            images: BTreeMap::new(),
+        }
+    }
+
+    /// Stores `image` under `id`, replacing an image of the same ID. A new ID needs a free slot.
+    pub fn insert(&mut self, id: u16, image: StoredImage) -> Result<(), StoreError> {
+        if !self.images.contains_key(&id) && self.images.len() >= self.slots {
+            return Err(StoreError::Full { slots: self.slots });
+        }
+        self.images.insert(id, image);
+        Ok(())
+    }
+
+    /// Whether an upload under `id` would find room (its own slot or a free one).
+    pub fn has_room_for(&self, id: u16) -> bool {
+        self.images.contains_key(&id) || self.images.len() < self.slots
+    }
+
+    pub fn get(&self, id: u16) -> Result<&StoredImage, StoreError> {
+        self.images.get(&id).ok_or(StoreError::NoSuchImage(id))
+    }
+
+    pub fn remove(&mut self, id: u16) -> Result<StoredImage, StoreError> {
+        self.images.remove(&id).ok_or(StoreError::NoSuchImage(id))
+    }
+
+    pub fn len(&self) -> usize {
+        self.images.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.images.is_empty()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn image(v: u8) -> StoredImage {
+        StoredImage {
+            image: Arc::new(GrayImage::from_u8(1, 1, &[v]).unwrap()),
+            acquisition_time: (0, 0),
+        }
+    }
+
+    #[test]
+    fn slots_bound_the_store_and_replacement_needs_no_new_slot() {
+        let mut store = ImageStore::new(2);
+        store.insert(1, image(1)).unwrap();
+        store.insert(2, image(2)).unwrap();
+        assert!(!store.has_room_for(3));
+        assert_eq!(
+            store.insert(3, image(3)),
+            Err(StoreError::Full { slots: 2 })
+        );
+        assert!(store.has_room_for(2));
+        store.insert(2, image(9)).unwrap();
+        assert_eq!(store.get(2).unwrap().image.get(0, 0), 9);
+        assert_eq!(store.len(), 2);
+        store.remove(1).unwrap();
+        assert_eq!(store.get(1).unwrap_err(), StoreError::NoSuchImage(1));
+        assert_eq!(store.remove(1).unwrap_err(), StoreError::NoSuchImage(1));
+        store.insert(3, image(3)).unwrap();
+    }
+}
