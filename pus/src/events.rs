@@ -1,0 +1,181 @@
+//! Event reporting, ST[5] (ECSS-E-ST-70-41C section 6.5; ICD section 3, "Events"): typed events
+//! with their auxiliary data. An event report is `event ID (u16) | auxiliary data`, sent as
+//! 5,1..5,4 according to the event's fixed severity ([`crate::ids::EventId::severity`]).
+
+use crate::hk::Link;
+use crate::ids::{EventId, FailureCode};
+use crate::packet::{ByteSink, Reader, ShortRead};
+
+/// Reason byte of a framing-error event.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[repr(u8)]
+pub enum FramingReason {
+    UnknownFlag = 1,
+    ReservedNotZero = 2,
+    Oversize = 3,
+}
+
+/// An event and its auxiliary data.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Event {
+    /// `link (u8)`.
+    LinkUp { link: Link },
+    /// `link (u8)`.
+    LinkDown { link: Link },
+    /// `from link (u8) | to link (u8)`.
+    LinkSwitch { from: Link, to: Link },
+    /// `link (u8)`.
+    EepReceived { link: Link },
+    /// `link (u8) | reason (u8)`.
+    FramingError { link: Link, reason: FramingReason },
+    /// `link (u8)`.
+    SecondConnectionRefused { link: Link },
+    /// `image ID (u16) | failure code (u16) | reason (u16)`.
+    ProcessingFailed {
+        image_id: u16,
+        code: FailureCode,
+        reason: u16,
+    },
+    /// `image ID (u16) | deadline (u32 ms)`.
+    DeadlineExceeded { image_id: u16, deadline_ms: u32 },
+    /// `transaction ID (u16) | reason (u16 failure code)`.
+    TransferAborted {
+        transaction_id: u16,
+        reason: FailureCode,
+    },
+    /// `image ID (u16) | width (u16) | height (u16)`.
+    ImageStored {
+        image_id: u16,
+        width: u16,
+        height: u16,
+    },
+    /// `count (u16)`: parameters changed by one 20,3.
+    ParameterChanged { count: u16 },
+    /// No auxiliary data.
+    ServiceStarted,
+}
+
+/// Why an event report could not be decoded.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
+pub enum EventDecodeError {
+    #[error("event: {0}")]
+    Short(#[from] ShortRead),
+    #[error("unknown event ID 0x{0:04X}")]
+    UnknownEvent(u16),
+    #[error("invalid auxiliary data field {0}")]
+    InvalidField(&'static str),
+    #[error("{0} trailing byte(s)")]
+    Trailing(usize),
+}
+
+impl Event {
+    pub const fn id(&self) -> EventId {
+        match self {
+            Self::LinkUp { .. } => EventId::LinkUp,
+            Self::LinkDown { .. } => EventId::LinkDown,
+            Self::LinkSwitch { .. } => EventId::LinkSwitch,
+            Self::EepReceived { .. } => EventId::EepReceived,
+            Self::FramingError { .. } => EventId::FramingError,
+            Self::SecondConnectionRefused { .. } => EventId::SecondConnectionRefused,
+            Self::ProcessingFailed { .. } => EventId::ProcessingFailed,
+            Self::DeadlineExceeded { .. } => EventId::DeadlineExceeded,
+            Self::TransferAborted { .. } => EventId::TransferAborted,
+            Self::ImageStored { .. } => EventId::ImageStored,
+            Self::ParameterChanged { .. } => EventId::ParameterChanged,
+            Self::ServiceStarted => EventId::ServiceStarted,
+        }
+    }
+
+    /// Appends `event ID | auxiliary data`.
+    pub fn write(&self, out: &mut impl ByteSink) {
+        out.put(&self.id().value().to_be_bytes());
+        match *self {
+            Self::LinkUp { link }
+            | Self::LinkDown { link }
+            | Self::EepReceived { link }
+            | Self::SecondConnectionRefused { link } => out.put(&[link as u8]),
+            Self::LinkSwitch { from, to } => out.put(&[from as u8, to as u8]),
+            Self::FramingError { link, reason } => out.put(&[link as u8, reason as u8]),
+            Self::ProcessingFailed {
+                image_id,
+                code,
+                reason,
+            } => out.put_u16s(&[image_id, code.value(), reason]),
+            Self::DeadlineExceeded {
+                image_id,
+                deadline_ms,
+            } => {
+                out.put_u16s(&[image_id]);
+                out.put(&deadline_ms.to_be_bytes());
+            }
+            Self::TransferAborted {
+                transaction_id,
+                reason,
+            } => out.put_u16s(&[transaction_id, reason.value()]),
+            Self::ImageStored {
+                image_id,
+                width,
+                height,
+            } => out.put_u16s(&[image_id, width, height]),
+            Self::ParameterChanged { count } => out.put_u16s(&[count]),
+            Self::ServiceStarted => {}
+        }
+    }
+
+    /// Decodes `event ID | auxiliary data` occupying exactly `bytes`.
+    pub fn decode(bytes: &[u8]) -> Result<Self, EventDecodeError> {
+        let mut r = Reader::new(bytes);
+        let raw = r.u16()?;
+        let id = EventId::from_value(raw).ok_or(EventDecodeError::UnknownEvent(raw))?;
+        let link = |r: &mut Reader<'_>| -> Result<Link, EventDecodeError> {
+            Link::from_value(r.u8()?).ok_or(EventDecodeError::InvalidField("link"))
+        };
+        let code = |r: &mut Reader<'_>| -> Result<FailureCode, EventDecodeError> {
+            FailureCode::from_value(r.u16()?).ok_or(EventDecodeError::InvalidField("failure code"))
+        };
+        let r = &mut r;
+        let event = match id {
+            EventId::LinkUp => Self::LinkUp { link: link(r)? },
+            EventId::LinkDown => Self::LinkDown { link: link(r)? },
+            EventId::LinkSwitch => Self::LinkSwitch {
+                from: link(r)?,
+                to: link(r)?,
+            },
+            EventId::EepReceived => Self::EepReceived { link: link(r)? },
+            EventId::FramingError => Self::FramingError {
+                link: link(r)?,
+                reason: match r.u8()? {
+                    1 => FramingReason::UnknownFlag,
+                    2 => FramingReason::ReservedNotZero,
+                    3 => FramingReason::Oversize,
+                    _ => return Err(EventDecodeError::InvalidField("framing reason")),
+                },
+            },
+            EventId::SecondConnectionRefused => Self::SecondConnectionRefused { link: link(r)? },
+            EventId::ProcessingFailed => Self::ProcessingFailed {
+                image_id: r.u16()?,
+                code: code(r)?,
+                reason: r.u16()?,
+            },
+            EventId::DeadlineExceeded => Self::DeadlineExceeded {
+                image_id: r.u16()?,
+                deadline_ms: r.u32()?,
+            },
+            EventId::TransferAborted => Self::TransferAborted {
+                transaction_id: r.u16()?,
+                reason: code(r)?,
+            },
+            EventId::ImageStored => Self::ImageStored {
+                image_id: r.u16()?,
+                width: r.u16()?,
+                height: r.u16()?,
+            },
+            EventId::ParameterChanged => Self::ParameterChanged { count: r.u16()? },
+            EventId::ServiceStarted => Self::ServiceStarted,
+        };
+        match r.remaining() {
+            0 => Ok(event),
+            n => Err(EventDecodeError::Trailing(n)),
+        }
+    }
+}

@@ -1,0 +1,229 @@
+//! Housekeeping, ST[3] (ECSS-E-ST-70-41C section 6.3; ICD section 3, "Housekeeping"): the IPU
+//! status structure (ID 1) sent in TM 3,25 as `structure ID (u16) | fields in table order`.
+//! [`HK_FIELDS`] is the field table `docs/icd.md` restates.
+
+use crate::ids::HK_STRUCTURE_IPU_STATUS;
+use crate::packet::{ByteSink, Reader, ShortRead};
+
+/// The IPU's operating mode.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[repr(u8)]
+pub enum Mode {
+    Idle = 0,
+    Processing = 1,
+}
+
+/// A SpaceWire link of the IPU.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[repr(u8)]
+pub enum Link {
+    Nominal = 0,
+    Redundant = 1,
+}
+
+impl Link {
+    pub fn from_value(v: u8) -> Option<Self> {
+        match v {
+            0 => Some(Self::Nominal),
+            1 => Some(Self::Redundant),
+            _ => None,
+        }
+    }
+}
+
+/// Wire type of an HK field.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum HkFieldType {
+    U8,
+    U32,
+}
+
+impl HkFieldType {
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::U8 => "u8",
+            Self::U32 => "u32",
+        }
+    }
+}
+
+/// The fields of structure 1, in wire order, with their types.
+pub const HK_FIELDS: [(&str, HkFieldType); 15] = [
+    ("mode", HkFieldType::U8),
+    ("active_link", HkFieldType::U8),
+    ("images_stored", HkFieldType::U8),
+    ("transfers_in_progress", HkFieldType::U8),
+    ("tcs_accepted", HkFieldType::U32),
+    ("tcs_rejected", HkFieldType::U32),
+    ("tms_sent", HkFieldType::U32),
+    ("requests_done", HkFieldType::U32),
+    ("requests_failed", HkFieldType::U32),
+    ("last_processing_time_us", HkFieldType::U32),
+    ("eep_count", HkFieldType::U32),
+    ("framing_errors", HkFieldType::U32),
+    ("packets_discarded", HkFieldType::U32),
+    ("link_switches", HkFieldType::U32),
+    ("uptime_s", HkFieldType::U32),
+];
+
+/// Length of a serialised structure 1, structure ID included.
+pub const HK_REPORT_LEN: usize = 2 + 4 + 11 * 4;
+
+/// The IPU status structure (HK structure ID 1).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct IpuStatus {
+    pub mode: Mode,
+    pub active_link: Link,
+    pub images_stored: u8,
+    pub transfers_in_progress: u8,
+    pub tcs_accepted: u32,
+    pub tcs_rejected: u32,
+    pub tms_sent: u32,
+    pub requests_done: u32,
+    pub requests_failed: u32,
+    pub last_processing_time_us: u32,
+    /// SpaceWire packets that ended with EEP.
+    pub eep_count: u32,
+    pub framing_errors: u32,
+    /// Packets discarded for a wrong protocol ID or logical address.
+    pub packets_discarded: u32,
+    pub link_switches: u32,
+    pub uptime_s: u32,
+}
+
+/// Why an HK report could not be decoded.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
+pub enum HkDecodeError {
+    #[error("HK report: {0}")]
+    Short(#[from] ShortRead),
+    #[error("unknown structure ID {0}")]
+    UnknownStructure(u16),
+    #[error("invalid {field} value {value}")]
+    InvalidValue { field: &'static str, value: u8 },
+    #[error("{0} trailing byte(s)")]
+    Trailing(usize),
+}
+
+impl IpuStatus {
+    /// Appends `structure ID | fields`.
+    pub fn write(&self, out: &mut impl ByteSink) {
+        out.put(&HK_STRUCTURE_IPU_STATUS.to_be_bytes());
+        out.put(&[
+            self.mode as u8,
+            self.active_link as u8,
+            self.images_stored,
+            self.transfers_in_progress,
+        ]);
+        for v in [
+            self.tcs_accepted,
+            self.tcs_rejected,
+            self.tms_sent,
+            self.requests_done,
+            self.requests_failed,
+            self.last_processing_time_us,
+            self.eep_count,
+            self.framing_errors,
+            self.packets_discarded,
+            self.link_switches,
+            self.uptime_s,
+        ] {
+            out.put(&v.to_be_bytes());
+        }
+    }
+
+    pub fn decode(bytes: &[u8]) -> Result<Self, HkDecodeError> {
+        let mut r = Reader::new(bytes);
+        let sid = r.u16()?;
+        if sid != HK_STRUCTURE_IPU_STATUS {
+            return Err(HkDecodeError::UnknownStructure(sid));
+        }
+        let mode = match r.u8()? {
+            0 => Mode::Idle,
+            1 => Mode::Processing,
+            value => {
+                return Err(HkDecodeError::InvalidValue {
+                    field: "mode",
+                    value,
+                });
+            }
+        };
+        let link = r.u8()?;
+        let active_link = Link::from_value(link).ok_or(HkDecodeError::InvalidValue {
+            field: "active_link",
+            value: link,
+        })?;
+        let s = Self {
+            mode,
+            active_link,
+            images_stored: r.u8()?,
+            transfers_in_progress: r.u8()?,
+            tcs_accepted: r.u32()?,
+            tcs_rejected: r.u32()?,
+            tms_sent: r.u32()?,
+            requests_done: r.u32()?,
+            requests_failed: r.u32()?,
+            last_processing_time_us: r.u32()?,
+            eep_count: r.u32()?,
+            framing_errors: r.u32()?,
+            packets_discarded: r.u32()?,
+            link_switches: r.u32()?,
+            uptime_s: r.u32()?,
+        };
+        match r.remaining() {
+            0 => Ok(s),
+            n => Err(HkDecodeError::Trailing(n)),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn field_table_matches_length() {
+        let total: usize = HK_FIELDS
+            .iter()
+            .map(|(_, t)| match t {
+                HkFieldType::U8 => 1,
+                HkFieldType::U32 => 4,
+            })
+            .sum();
+        assert_eq!(total + 2, HK_REPORT_LEN);
+    }
+
+    #[test]
+    fn serialises_in_table_order() {
+        let s = IpuStatus {
+            mode: Mode::Processing,
+            active_link: Link::Redundant,
+            images_stored: 3,
+            transfers_in_progress: 1,
+            tcs_accepted: 0x0102_0304,
+            tcs_rejected: 5,
+            tms_sent: 6,
+            requests_done: 7,
+            requests_failed: 8,
+            last_processing_time_us: 9,
+            eep_count: 10,
+            framing_errors: 11,
+            packets_discarded: 12,
+            link_switches: 13,
+            uptime_s: 14,
+        };
+        let mut out = Vec::new();
+        s.write(&mut out);
+        assert_eq!(out.len(), HK_REPORT_LEN);
+        assert_eq!(&out[..10], &[0, 1, 1, 1, 3, 1, 1, 2, 3, 4]);
+        assert_eq!(&out[46..], &[0, 0, 0, 14]);
+        assert_eq!(IpuStatus::decode(&out), Ok(s));
+        out[2] = 7;
+        assert_eq!(
+            IpuStatus::decode(&out),
+            Err(HkDecodeError::InvalidValue {
+                field: "mode",
+                value: 7
+            })
+        );
+    }
+}

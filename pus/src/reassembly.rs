@@ -1,0 +1,335 @@
+//! The large-packet uplink reassembly state machine of ST[13] (ECSS-E-ST-70-41C section 6.13.4;
+//! ICD section 3, "Large packet uplink"). Parts arrive as 13,9 (first, part 1), 13,10
+//! (intermediate) and 13,11 (last), each numbered one more than the one before. A transfer breaks
+//! on a gap or repeat, a new first part on an ID in progress, a timeout between parts, or a record
+//! that disagrees with its declared size; a broken transfer is dropped with a 13,16 ([`Abort`]) and
+//! the offending TC fails (1,8) with the [`PartError`]'s notice.
+//!
+//! The large message is an image record: the first part must carry its 12-byte header, so the
+//! exact size is known at once and memory is reserved up front and bounded by
+//! [`ReassemblyConfig`]. Time is passed in (milliseconds on any monotonic clock) so the timeouts are
+//! testable; call [`Reassembler::expire`] periodically, and a part that finds its own transfer
+//! stale also ends it.
+
+use crate::ids::FailureCode;
+use crate::image_record::{IMAGE_RECORD_HEADER_LEN, ImageRecord, ImageRecordHeader};
+use crate::tc::PartKind;
+use crate::tm::TmReport;
+use crate::verification::{BusyResource, FailureNotice};
+
+/// Bounds and timeout of the reassembler.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ReassemblyConfig {
+    /// Transfers in progress at once.
+    pub max_transfers: usize,
+    /// Largest image record one transfer may declare.
+    pub max_record_len: usize,
+    /// Sum of the declared sizes of all transfers in progress.
+    pub max_total_len: usize,
+    /// Longest gap between two parts of a transfer.
+    pub timeout_ms: u64,
+}
+
+impl Default for ReassemblyConfig {
+    /// Two transfers of up to a 16-bit 1020 x 1020 image, 10 s timeout.
+    fn default() -> Self {
+        let max_record_len = IMAGE_RECORD_HEADER_LEN + 1020 * 1020 * 2;
+        Self {
+            max_transfers: 2,
+            max_record_len,
+            max_total_len: 2 * max_record_len,
+            timeout_ms: 10_000,
+        }
+    }
+}
+
+/// A dropped transfer: send 13,16 with this content.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Abort {
+    pub transaction_id: u16,
+    pub reason: FailureCode,
+}
+
+impl Abort {
+    pub fn report(&self) -> TmReport {
+        TmReport::LargeUplinkAbort {
+            transaction_id: self.transaction_id,
+            reason: self.reason,
+        }
+    }
+}
+
+/// A part that could not be taken: fail its TC with `notice`; if `aborted`, send its 13,16.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
+#[error("large uplink part refused: {notice:?} (transfer aborted: {aborted:?})")]
+pub struct PartError {
+    pub notice: FailureNotice,
+    pub aborted: Option<Abort>,
+}
+
+/// What a part that was taken did.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum PartOutcome {
+    /// The transfer goes on; `received` of `declared` record bytes are in.
+    InProgress {
+        transaction_id: u16,
+        received: usize,
+        declared: usize,
+    },
+    /// The last part completed a valid image record.
+    Complete {
+        transaction_id: u16,
+        image: ImageRecord,
+    },
+}
+
+#[derive(Debug)]
+struct Transfer {
+    transaction_id: u16,
+    /// Sequence number the next part must carry (u32: part 65 535 may be an intermediate one).
+    next_part: u32,
+    declared: usize,
+    data: Vec<u8>,
+    last_part_ms: u64,
+}
+
+/// The reassembler: at most `max_transfers` transfers, each keyed by its transaction ID.
+#[derive(Debug)]
+pub struct Reassembler {
+    config: ReassemblyConfig,
+    transfers: Vec<Transfer>,
+}
+
+fn record_notice(declared: usize, received: usize) -> FailureNotice {
+    let sat = |n: usize| u32::try_from(n).unwrap_or(u32::MAX);
+    FailureNotice::InvalidImageRecord {
+        declared: sat(declared),
+        received: sat(received),
+    }
+}
+
+impl Reassembler {
+    pub fn new(config: ReassemblyConfig) -> Self {
+        Self {
+            config,
+            transfers: Vec::with_capacity(config.max_transfers),
+        }
+    }
+
+    pub fn config(&self) -> &ReassemblyConfig {
+        &self.config
+    }
+
+    /// Transfers in progress.
+    pub fn in_progress(&self) -> usize {
+        self.transfers.len()
+    }
+
+    /// Drops every transfer whose last part is older than the timeout; send a 13,16 for each.
+    pub fn expire(&mut self, now_ms: u64) -> Vec<Abort> {
+        let timeout = self.config.timeout_ms;
+        let mut aborts = Vec::new();
+        self.transfers.retain(|t| {
+            let stale = now_ms.saturating_sub(t.last_part_ms) > timeout;
+            if stale {
+                aborts.push(Abort {
+                    transaction_id: t.transaction_id,
+                    reason: FailureCode::TransferTimedOut,
+                });
+            }
+            !stale
+        });
+        aborts
+    }
+
+    /// Drops a transfer on request (e.g. the service shuts down); returns whether it existed.
+    pub fn cancel(&mut self, transaction_id: u16) -> bool {
+        let before = self.transfers.len();
+        self.transfers
+            .retain(|t| t.transaction_id != transaction_id);
+        before != self.transfers.len()
+    }
+
+    fn drop_transfer(
+        &mut self,
+        index: usize,
+        reason: FailureCode,
+        notice: FailureNotice,
+    ) -> PartError {
+        let t = self.transfers.swap_remove(index);
+        PartError {
+            notice,
+            aborted: Some(Abort {
+                transaction_id: t.transaction_id,
+                reason,
+            }),
+        }
+    }
+
+    /// Takes one part received at `now_ms`.
+    pub fn on_part(
+        &mut self,
+        now_ms: u64,
+        kind: PartKind,
+        transaction_id: u16,
+        part_seq: u16,
+        data: &[u8],
+    ) -> Result<PartOutcome, PartError> {
+        let index = self
+            .transfers
+            .iter()
+            .position(|t| t.transaction_id == transaction_id);
+        if let Some(i) = index {
+            let t = &self.transfers[i];
+            if now_ms.saturating_sub(t.last_part_ms) > self.config.timeout_ms {
+                return Err(self.drop_transfer(
+                    i,
+                    FailureCode::TransferTimedOut,
+                    FailureNotice::TransferTimedOut { transaction_id },
+                ));
+            }
+        }
+        match (kind, index) {
+            (PartKind::First, Some(i)) => {
+                let expected = u16::try_from(self.transfers[i].next_part).unwrap_or(0);
+                Err(self.drop_transfer(
+                    i,
+                    FailureCode::PartOutOfSequence,
+                    FailureNotice::PartOutOfSequence {
+                        transaction_id,
+                        expected,
+                        received: part_seq,
+                    },
+                ))
+            }
+            (PartKind::First, None) => self.start(now_ms, transaction_id, part_seq, data),
+            (_, None) => Err(PartError {
+                notice: FailureNotice::PartOutOfSequence {
+                    transaction_id,
+                    expected: 0,
+                    received: part_seq,
+                },
+                aborted: None,
+            }),
+            (kind, Some(i)) => self.continue_transfer(i, now_ms, kind, part_seq, data),
+        }
+    }
+
+    fn start(
+        &mut self,
+        now_ms: u64,
+        transaction_id: u16,
+        part_seq: u16,
+        data: &[u8],
+    ) -> Result<PartOutcome, PartError> {
+        let refuse = |notice| {
+            Err(PartError {
+                notice,
+                aborted: None,
+            })
+        };
+        if part_seq != 1 {
+            return refuse(FailureNotice::PartOutOfSequence {
+                transaction_id,
+                expected: 1,
+                received: part_seq,
+            });
+        }
+        if self.transfers.len() >= self.config.max_transfers {
+            return refuse(FailureNotice::Busy {
+                resource: BusyResource::Reassembly,
+            });
+        }
+        // A first part without a whole valid record header cannot declare a size.
+        let Ok(header) = ImageRecordHeader::parse(data) else {
+            return refuse(record_notice(0, data.len()));
+        };
+        let declared = header.record_len();
+        let reserved: usize = self.transfers.iter().map(|t| t.declared).sum();
+        if declared > self.config.max_record_len || reserved + declared > self.config.max_total_len
+        {
+            return refuse(FailureNotice::Busy {
+                resource: BusyResource::Reassembly,
+            });
+        }
+        if data.len() > declared {
+            return refuse(record_notice(declared, data.len()));
+        }
+        let mut buf = Vec::with_capacity(declared);
+        buf.extend_from_slice(data);
+        self.transfers.push(Transfer {
+            transaction_id,
+            next_part: 2,
+            declared,
+            data: buf,
+            last_part_ms: now_ms,
+        });
+        Ok(PartOutcome::InProgress {
+            transaction_id,
+            received: data.len(),
+            declared,
+        })
+    }
+
+    fn continue_transfer(
+        &mut self,
+        i: usize,
+        now_ms: u64,
+        kind: PartKind,
+        part_seq: u16,
+        data: &[u8],
+    ) -> Result<PartOutcome, PartError> {
+        let t = &self.transfers[i];
+        let transaction_id = t.transaction_id;
+        if u32::from(part_seq) != t.next_part {
+            let expected = u16::try_from(t.next_part).unwrap_or(0);
+            return Err(self.drop_transfer(
+                i,
+                FailureCode::PartOutOfSequence,
+                FailureNotice::PartOutOfSequence {
+                    transaction_id,
+                    expected,
+                    received: part_seq,
+                },
+            ));
+        }
+        let received = t.data.len() + data.len();
+        let declared = t.declared;
+        let complete = kind == PartKind::Last;
+        if received > declared || (complete && received != declared) {
+            return Err(self.drop_transfer(
+                i,
+                FailureCode::InvalidImageRecord,
+                record_notice(declared, received),
+            ));
+        }
+        if complete {
+            let mut t = self.transfers.swap_remove(i);
+            t.data.extend_from_slice(data);
+            // The header was checked on the first part and the length just now, so this holds;
+            // should it not, the transfer still ends with a precise failure rather than a panic.
+            return match ImageRecord::from_vec(t.data) {
+                Ok(image) => Ok(PartOutcome::Complete {
+                    transaction_id,
+                    image,
+                }),
+                Err(_) => Err(PartError {
+                    notice: record_notice(declared, received),
+                    aborted: Some(Abort {
+                        transaction_id,
+                        reason: FailureCode::InvalidImageRecord,
+                    }),
+                }),
+            };
+        }
+        let t = &mut self.transfers[i];
+        t.data.extend_from_slice(data);
+        t.next_part += 1;
+        t.last_part_ms = now_ms;
+        Ok(PartOutcome::InProgress {
+            transaction_id,
+            received,
+            declared,
+        })
+    }
+}

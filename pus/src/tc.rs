@@ -1,0 +1,577 @@
+//! Telecommands the IPU accepts (ICD section 3; ECSS-E-ST-70-41C section 7.4.3 for the TC packet
+//! layout): [`parse_tc`] checks a raw CCSDS space packet and returns its header facts and a typed
+//! [`Telecommand`], or a [`TcRejection`] that names the ICD failure code and, when the header was
+//! readable, the request ID and source ID so the service can send 1,2 to the right place.
+//! [`TcBuilder`] writes TCs (ground side, tests), with the same length limits enforced.
+//!
+//! Checks, in order: primary header present; version 0, TC type, secondary header flag,
+//! unsegmented; the length field against the bytes and the maximum; CRC; APID; PUS version 2;
+//! message type; application data.
+
+use crate::ids::{
+    APID_IPU, Algorithm, FunctionId, HK_STRUCTURE_IPU_STATUS, MAX_PACKET_LEN, MessageType, Target,
+};
+use crate::packet::{
+    BuildError, CRC_LEN, PRIMARY_HEADER_LEN, PacketType, PrimaryHeader, Reader, RequestId,
+    ShortRead, crc16, seal_crc, write_primary_header,
+};
+use crate::params::{PARAMETER_TABLE, ParamId, ParamValue};
+use crate::verification::FailureNotice;
+
+/// Length of the PUS-C TC secondary header (no spare field).
+pub const TC_SECONDARY_HEADER_LEN: usize = 5;
+/// Shortest TC: primary header, secondary header, CRC.
+pub const MIN_TC_LEN: usize = PRIMARY_HEADER_LEN + TC_SECONDARY_HEADER_LEN + CRC_LEN;
+/// Largest TC application data field (65 542 - 13).
+pub const MAX_TC_APP_DATA_LEN: usize = MAX_PACKET_LEN - MIN_TC_LEN;
+/// Tolerance on the norm of the process-image sun direction.
+pub const SUN_NORM_TOLERANCE: f32 = 1.0e-3;
+
+/// The four acknowledgement flags of the TC secondary header.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub struct AckFlags(u8);
+
+impl AckFlags {
+    pub const NONE: Self = Self(0);
+    pub const ACCEPTANCE: Self = Self(0b1000);
+    pub const START: Self = Self(0b0100);
+    pub const PROGRESS: Self = Self(0b0010);
+    pub const COMPLETION: Self = Self(0b0001);
+    pub const ALL: Self = Self(0b1111);
+
+    /// The low four bits of `bits`.
+    pub const fn from_bits(bits: u8) -> Self {
+        Self(bits & 0x0F)
+    }
+    pub const fn bits(self) -> u8 {
+        self.0
+    }
+    pub const fn union(self, other: Self) -> Self {
+        Self(self.0 | other.0)
+    }
+    pub const fn acceptance(self) -> bool {
+        self.0 & Self::ACCEPTANCE.0 != 0
+    }
+    pub const fn start(self) -> bool {
+        self.0 & Self::START.0 != 0
+    }
+    pub const fn completion(self) -> bool {
+        self.0 & Self::COMPLETION.0 != 0
+    }
+}
+
+/// The header facts of an accepted TC.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct TcHeader {
+    pub request_id: RequestId,
+    pub apid: u16,
+    pub sequence_count: u16,
+    pub ack: AckFlags,
+    pub message_type: MessageType,
+    pub source_id: u16,
+}
+
+/// Which part of a large-packet uplink a 13,9/13,10/13,11 TC carries.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum PartKind {
+    First,
+    Intermediate,
+    Last,
+}
+
+impl PartKind {
+    pub const fn message_type(self) -> MessageType {
+        match self {
+            Self::First => MessageType::LARGE_UPLINK_FIRST,
+            Self::Intermediate => MessageType::LARGE_UPLINK_INTERMEDIATE,
+            Self::Last => MessageType::LARGE_UPLINK_LAST,
+        }
+    }
+}
+
+/// A typed telecommand.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Telecommand {
+    /// 17,1 are-you-alive.
+    Ping,
+    /// 3,5 `N (u16) | N x structure ID (u16)`.
+    HkEnablePeriodic { structure_ids: Vec<u16> },
+    /// 3,6, same layout.
+    HkDisablePeriodic { structure_ids: Vec<u16> },
+    /// 3,27, same layout.
+    HkOneShot { structure_ids: Vec<u16> },
+    /// 8,1 function 0x0001.
+    ProcessImage {
+        image_id: u16,
+        algorithm: Algorithm,
+        target: Target,
+        sun: [f32; 3],
+        reference_image_id: u16,
+    },
+    /// 8,1 function 0x0002.
+    AbortProcessing,
+    /// 8,1 function 0x0003.
+    DeleteImage { image_id: u16 },
+    /// 13,9 / 13,10 / 13,11.
+    LargeUplinkPart {
+        kind: PartKind,
+        transaction_id: u16,
+        part_seq: u16,
+        data: Vec<u8>,
+    },
+    /// 20,1; N = 0 on the wire asks for every parameter and parses as the whole table.
+    ReportParameters { ids: Vec<ParamId> },
+    /// 20,3; values are type- and range-checked (cross-parameter checks: `Parameters::set_all`).
+    SetParameters { values: Vec<(ParamId, ParamValue)> },
+}
+
+impl Telecommand {
+    pub fn message_type(&self) -> MessageType {
+        match self {
+            Self::Ping => MessageType::ARE_YOU_ALIVE,
+            Self::HkEnablePeriodic { .. } => MessageType::HK_ENABLE_PERIODIC,
+            Self::HkDisablePeriodic { .. } => MessageType::HK_DISABLE_PERIODIC,
+            Self::HkOneShot { .. } => MessageType::HK_ONE_SHOT,
+            Self::ProcessImage { .. } | Self::AbortProcessing | Self::DeleteImage { .. } => {
+                MessageType::PERFORM_FUNCTION
+            }
+            Self::LargeUplinkPart { kind, .. } => kind.message_type(),
+            Self::ReportParameters { .. } => MessageType::REPORT_PARAMETERS,
+            Self::SetParameters { .. } => MessageType::SET_PARAMETERS,
+        }
+    }
+
+    /// Appends the application data field.
+    pub fn write_app_data(&self, out: &mut Vec<u8>) {
+        fn ids16(out: &mut Vec<u8>, ids: &[u16]) {
+            out.extend_from_slice(&(ids.len() as u16).to_be_bytes());
+            ids.iter()
+                .for_each(|id| out.extend_from_slice(&id.to_be_bytes()));
+        }
+        match self {
+            Self::Ping => {}
+            Self::AbortProcessing => {
+                out.extend_from_slice(&FunctionId::AbortProcessing.value().to_be_bytes())
+            }
+            Self::HkEnablePeriodic { structure_ids }
+            | Self::HkDisablePeriodic { structure_ids }
+            | Self::HkOneShot { structure_ids } => ids16(out, structure_ids),
+            Self::ProcessImage {
+                image_id,
+                algorithm,
+                target,
+                sun,
+                reference_image_id,
+            } => {
+                out.extend_from_slice(&FunctionId::ProcessImage.value().to_be_bytes());
+                out.extend_from_slice(&image_id.to_be_bytes());
+                out.push(*algorithm as u8);
+                out.push(*target as u8);
+                sun.iter()
+                    .for_each(|c| out.extend_from_slice(&c.to_be_bytes()));
+                out.extend_from_slice(&reference_image_id.to_be_bytes());
+            }
+            Self::DeleteImage { image_id } => {
+                out.extend_from_slice(&FunctionId::DeleteImage.value().to_be_bytes());
+                out.extend_from_slice(&image_id.to_be_bytes());
+            }
+            Self::LargeUplinkPart {
+                transaction_id,
+                part_seq,
+                data,
+                ..
+            } => {
+                out.extend_from_slice(&transaction_id.to_be_bytes());
+                out.extend_from_slice(&part_seq.to_be_bytes());
+                out.extend_from_slice(data);
+            }
+            Self::ReportParameters { ids } => {
+                let raw: Vec<u16> = ids.iter().map(|id| id.value()).collect();
+                ids16(out, &raw);
+            }
+            Self::SetParameters { values } => {
+                out.extend_from_slice(&(values.len() as u16).to_be_bytes());
+                for (id, value) in values {
+                    out.extend_from_slice(&id.value().to_be_bytes());
+                    value.write(out);
+                }
+            }
+        }
+    }
+}
+
+/// Why a TC was rejected; [`TcError::notice`] gives the ICD failure notice for 1,2.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum TcError {
+    #[error("packet of {len} bytes is shorter than the {MIN_TC_LEN}-byte minimum TC")]
+    Truncated { len: usize },
+    #[error("packet of {len} bytes exceeds the {MAX_PACKET_LEN}-byte maximum")]
+    Oversize { len: usize },
+    #[error("not a PUS-C TC header: {reason}")]
+    InvalidHeader { reason: &'static str },
+    #[error("length field declares {declared} bytes, {actual} received")]
+    LengthMismatch { declared: usize, actual: usize },
+    #[error("CRC 0x{received:04X} received, 0x{computed:04X} computed")]
+    Crc { received: u16, computed: u16 },
+    #[error("APID 0x{apid:03X} is not the IPU's")]
+    IllegalApid { apid: u16 },
+    #[error("message type {0} is not supported")]
+    UnsupportedMessageType(MessageType),
+    #[error("invalid application data at offset {offset}: {reason}")]
+    InvalidAppData { offset: usize, reason: &'static str },
+    #[error("unknown parameter ID 0x{id:04X}")]
+    UnknownParameter { id: u16 },
+    #[error("value of parameter {id:?} has the wrong type or is out of range")]
+    ParameterOutOfRange { id: ParamId },
+}
+
+fn sat_u32(n: usize) -> u32 {
+    u32::try_from(n).unwrap_or(u32::MAX)
+}
+
+impl TcError {
+    /// The failure notice (code and failure data) of the acceptance failure report.
+    pub fn notice(&self) -> FailureNotice {
+        match *self {
+            Self::Truncated { len } => FailureNotice::InvalidLength {
+                declared: 0,
+                actual: sat_u32(len),
+            },
+            Self::Oversize { len } => FailureNotice::InvalidLength {
+                declared: 0,
+                actual: sat_u32(len),
+            },
+            Self::InvalidHeader { .. } => FailureNotice::InvalidPacketHeader,
+            Self::LengthMismatch { declared, actual } => FailureNotice::InvalidLength {
+                declared: sat_u32(declared),
+                actual: sat_u32(actual),
+            },
+            Self::Crc { received, computed } => FailureNotice::CrcError { received, computed },
+            Self::IllegalApid { apid } => FailureNotice::IllegalApid { apid },
+            Self::UnsupportedMessageType(mt) => FailureNotice::UnsupportedMessageType {
+                service: mt.service,
+                subtype: mt.subtype,
+            },
+            Self::InvalidAppData { offset, .. } => FailureNotice::InvalidApplicationData {
+                offset: u16::try_from(offset).unwrap_or(u16::MAX),
+            },
+            Self::UnknownParameter { id } => FailureNotice::UnknownParameter { id },
+            Self::ParameterOutOfRange { id } => {
+                FailureNotice::ParameterOutOfRange { id: id.value() }
+            }
+        }
+    }
+}
+
+/// A rejected TC: the error, plus what of the header could be read.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("TC rejected: {error}")]
+pub struct TcRejection {
+    /// Present when at least the first four bytes arrived.
+    pub request_id: Option<RequestId>,
+    /// Present when the secondary header was readable (the destination ID of the 1,2).
+    pub source_id: Option<u16>,
+    pub error: TcError,
+}
+
+/// A checked TC.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ParsedTc {
+    pub header: TcHeader,
+    pub command: Telecommand,
+}
+
+/// Checks one complete space packet (exactly `bytes`, no trailing data) and types it.
+pub fn parse_tc(bytes: &[u8]) -> Result<ParsedTc, TcRejection> {
+    let request_id = bytes.get(..4).map(|b| RequestId([b[0], b[1], b[2], b[3]]));
+    let reject = |source_id, error| TcRejection {
+        request_id,
+        source_id,
+        error,
+    };
+    if bytes.len() > MAX_PACKET_LEN {
+        return Err(reject(None, TcError::Oversize { len: bytes.len() }));
+    }
+    let Some(primary) = bytes.get(..PRIMARY_HEADER_LEN) else {
+        return Err(reject(None, TcError::Truncated { len: bytes.len() }));
+    };
+    let mut ph = [0u8; PRIMARY_HEADER_LEN];
+    ph.copy_from_slice(primary);
+    let ph = PrimaryHeader::parse(ph);
+    let header_error = if ph.version != 0 {
+        Some("packet version is not 0")
+    } else if ph.packet_type != PacketType::Telecommand {
+        Some("packet type is not TC")
+    } else if !ph.secondary_header {
+        Some("secondary header flag is not set")
+    } else if ph.sequence_flags != 0b11 {
+        Some("packet is segmented")
+    } else {
+        None
+    };
+    if let Some(reason) = header_error {
+        return Err(reject(None, TcError::InvalidHeader { reason }));
+    }
+    if ph.packet_len() != bytes.len() {
+        return Err(reject(
+            None,
+            TcError::LengthMismatch {
+                declared: ph.packet_len(),
+                actual: bytes.len(),
+            },
+        ));
+    }
+    if bytes.len() < MIN_TC_LEN {
+        return Err(reject(None, TcError::Truncated { len: bytes.len() }));
+    }
+    let crc_at = bytes.len() - CRC_LEN;
+    let received = u16::from_be_bytes([bytes[crc_at], bytes[crc_at + 1]]);
+    let computed = crc16(&bytes[..crc_at]);
+    if received != computed {
+        return Err(reject(None, TcError::Crc { received, computed }));
+    }
+    let sh = &bytes[PRIMARY_HEADER_LEN..PRIMARY_HEADER_LEN + TC_SECONDARY_HEADER_LEN];
+    let source_id = u16::from_be_bytes([sh[3], sh[4]]);
+    if ph.apid != APID_IPU {
+        return Err(reject(
+            Some(source_id),
+            TcError::IllegalApid { apid: ph.apid },
+        ));
+    }
+    if sh[0] >> 4 != 2 {
+        return Err(reject(
+            Some(source_id),
+            TcError::InvalidHeader {
+                reason: "PUS version is not 2",
+            },
+        ));
+    }
+    let message_type = MessageType::new(sh[1], sh[2]);
+    let header = TcHeader {
+        request_id: RequestId([bytes[0], bytes[1], bytes[2], bytes[3]]),
+        apid: ph.apid,
+        sequence_count: ph.sequence_count,
+        ack: AckFlags::from_bits(sh[0]),
+        message_type,
+        source_id,
+    };
+    let app_data = &bytes[PRIMARY_HEADER_LEN + TC_SECONDARY_HEADER_LEN..crc_at];
+    let command = parse_app_data(message_type, app_data).map_err(|e| reject(Some(source_id), e))?;
+    Ok(ParsedTc { header, command })
+}
+
+fn short(e: ShortRead) -> TcError {
+    TcError::InvalidAppData {
+        offset: e.offset,
+        reason: "application data too short",
+    }
+}
+
+fn bad(offset: usize, reason: &'static str) -> TcError {
+    TcError::InvalidAppData { offset, reason }
+}
+
+fn end(r: &Reader<'_>) -> Result<(), TcError> {
+    if r.remaining() != 0 {
+        return Err(bad(r.offset(), "trailing bytes after the last field"));
+    }
+    Ok(())
+}
+
+fn hk_structures(r: &mut Reader<'_>) -> Result<Vec<u16>, TcError> {
+    let n = r.u16().map_err(short)?;
+    if n == 0 {
+        return Err(bad(0, "no structure ID"));
+    }
+    let mut ids = Vec::with_capacity(usize::from(n).min(r.remaining() / 2));
+    for _ in 0..n {
+        let at = r.offset();
+        let id = r.u16().map_err(short)?;
+        if id != HK_STRUCTURE_IPU_STATUS {
+            return Err(bad(at, "unknown housekeeping structure ID"));
+        }
+        ids.push(id);
+    }
+    end(r)?;
+    Ok(ids)
+}
+
+/// Types the application data of a TC of type `message_type`.
+pub fn parse_app_data(message_type: MessageType, app_data: &[u8]) -> Result<Telecommand, TcError> {
+    let mut r = Reader::new(app_data);
+    let r = &mut r;
+    let command = match message_type {
+        MessageType::ARE_YOU_ALIVE => Telecommand::Ping,
+        MessageType::HK_ENABLE_PERIODIC => Telecommand::HkEnablePeriodic {
+            structure_ids: hk_structures(r)?,
+        },
+        MessageType::HK_DISABLE_PERIODIC => Telecommand::HkDisablePeriodic {
+            structure_ids: hk_structures(r)?,
+        },
+        MessageType::HK_ONE_SHOT => Telecommand::HkOneShot {
+            structure_ids: hk_structures(r)?,
+        },
+        MessageType::PERFORM_FUNCTION => parse_function(r)?,
+        MessageType::LARGE_UPLINK_FIRST
+        | MessageType::LARGE_UPLINK_INTERMEDIATE
+        | MessageType::LARGE_UPLINK_LAST => {
+            let kind = match message_type.subtype {
+                9 => PartKind::First,
+                10 => PartKind::Intermediate,
+                _ => PartKind::Last,
+            };
+            let transaction_id = r.u16().map_err(short)?;
+            let part_seq = r.u16().map_err(short)?;
+            let data = r.rest();
+            if data.is_empty() {
+                return Err(bad(4, "empty part"));
+            }
+            Telecommand::LargeUplinkPart {
+                kind,
+                transaction_id,
+                part_seq,
+                data: data.to_vec(),
+            }
+        }
+        MessageType::REPORT_PARAMETERS => {
+            let n = r.u16().map_err(short)?;
+            let ids = if n == 0 {
+                PARAMETER_TABLE.iter().map(|d| d.id).collect()
+            } else {
+                let mut ids = Vec::with_capacity(usize::from(n).min(r.remaining() / 2));
+                for _ in 0..n {
+                    let id = r.u16().map_err(short)?;
+                    ids.push(ParamId::from_value(id).ok_or(TcError::UnknownParameter { id })?);
+                }
+                ids
+            };
+            Telecommand::ReportParameters { ids }
+        }
+        MessageType::SET_PARAMETERS => {
+            let n = r.u16().map_err(short)?;
+            if n == 0 {
+                return Err(bad(0, "no parameter"));
+            }
+            let mut values = Vec::with_capacity(usize::from(n).min(r.remaining() / 3));
+            for _ in 0..n {
+                let raw = r.u16().map_err(short)?;
+                let id = ParamId::from_value(raw).ok_or(TcError::UnknownParameter { id: raw })?;
+                let def = id.definition();
+                let at = r.offset();
+                let value = ParamValue::read(def.param_type, r)
+                    .map_err(short)?
+                    .ok_or(bad(at, "boolean octet is neither 0 nor 1"))?;
+                if !def.accepts(value) {
+                    return Err(TcError::ParameterOutOfRange { id });
+                }
+                values.push((id, value));
+            }
+            Telecommand::SetParameters { values }
+        }
+        other => return Err(TcError::UnsupportedMessageType(other)),
+    };
+    end(r)?;
+    Ok(command)
+}
+
+fn parse_function(r: &mut Reader<'_>) -> Result<Telecommand, TcError> {
+    let raw = r.u16().map_err(short)?;
+    let function = FunctionId::from_value(raw).ok_or(bad(0, "unknown function ID"))?;
+    Ok(match function {
+        FunctionId::AbortProcessing => Telecommand::AbortProcessing,
+        FunctionId::DeleteImage => Telecommand::DeleteImage {
+            image_id: r.u16().map_err(short)?,
+        },
+        FunctionId::ProcessImage => {
+            let image_id = r.u16().map_err(short)?;
+            let at = r.offset();
+            let algorithm = Algorithm::from_value(r.u8().map_err(short)?)
+                .ok_or(bad(at, "unknown algorithm"))?;
+            let at = r.offset();
+            let target =
+                Target::from_value(r.u8().map_err(short)?).ok_or(bad(at, "unknown target"))?;
+            let at = r.offset();
+            let sun = [
+                r.f32().map_err(short)?,
+                r.f32().map_err(short)?,
+                r.f32().map_err(short)?,
+            ];
+            let norm = sun.iter().map(|c| c * c).sum::<f32>().sqrt();
+            if norm.is_nan() || (norm - 1.0).abs() > SUN_NORM_TOLERANCE {
+                return Err(bad(at, "sun direction is not a unit vector"));
+            }
+            let at = r.offset();
+            let reference_image_id = r.u16().map_err(short)?;
+            match algorithm {
+                Algorithm::Klt if reference_image_id == image_id => {
+                    return Err(bad(at, "KLT reference image is the image itself"));
+                }
+                Algorithm::Clamb | Algorithm::CentreOfBrightness if reference_image_id != 0 => {
+                    return Err(bad(at, "reference image ID is for KLT only"));
+                }
+                _ => {}
+            }
+            Telecommand::ProcessImage {
+                image_id,
+                algorithm,
+                target,
+                sun,
+                reference_image_id,
+            }
+        }
+    })
+}
+
+/// Header fields for building TCs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct TcBuilder {
+    pub apid: u16,
+    pub sequence_count: u16,
+    pub ack: AckFlags,
+    pub source_id: u16,
+}
+
+impl TcBuilder {
+    /// A builder for the IPU's APID with every acknowledgement flag set.
+    pub fn new(sequence_count: u16, source_id: u16) -> Self {
+        Self {
+            apid: APID_IPU,
+            sequence_count,
+            ack: AckFlags::ALL,
+            source_id,
+        }
+    }
+
+    /// A TC of any message type around raw application data (for tests of rejections).
+    pub fn build_raw(
+        &self,
+        message_type: MessageType,
+        app_data: &[u8],
+    ) -> Result<Vec<u8>, BuildError> {
+        let len = MIN_TC_LEN + app_data.len();
+        if len > MAX_PACKET_LEN {
+            return Err(BuildError::Oversize { len });
+        }
+        let mut out = vec![0u8; len];
+        write_primary_header(
+            &mut out,
+            PacketType::Telecommand,
+            self.apid,
+            self.sequence_count,
+            len,
+        );
+        out[6] = 0x20 | self.ack.bits();
+        out[7] = message_type.service;
+        out[8] = message_type.subtype;
+        out[9..11].copy_from_slice(&self.source_id.to_be_bytes());
+        out[11..11 + app_data.len()].copy_from_slice(app_data);
+        seal_crc(&mut out);
+        Ok(out)
+    }
+
+    pub fn build(&self, command: &Telecommand) -> Result<Vec<u8>, BuildError> {
+        let mut app = Vec::new();
+        command.write_app_data(&mut app);
+        self.build_raw(command.message_type(), &app)
+    }
+}

@@ -1,0 +1,554 @@
+//! Telemetry the IPU emits (ICD section 3; ECSS-E-ST-70-41C section 7.4.3 for the TM packet):
+//! [`TmReport`] is every TM source-data layout, [`TmMessage`] adds the destination ID, and
+//! [`TmMessage::write`] / [`TmMessage::to_vec`] build the whole packet into a caller buffer or a
+//! `Vec`, stamping it from a thread-safe [`TmCounters`] (14-bit sequence count, one wrapping
+//! message-type counter per service type and subtype) and a caller-supplied [`CucTime`].
+//! [`parse_tm`] is the matching checked reader for the ground side and the tests.
+
+use std::collections::HashMap;
+use std::sync::Mutex;
+
+use crate::events::{Event, EventDecodeError};
+use crate::hk::{HkDecodeError, IpuStatus};
+use crate::ids::{APID_IPU, EventId, FailureCode, MAX_PACKET_LEN, MessageType};
+use crate::packet::{
+    BuildError, ByteSink, CRC_LEN, MAX_SEQUENCE_COUNT, PRIMARY_HEADER_LEN, PacketType,
+    PrimaryHeader, Reader, RequestId, ShortRead, SliceSink, crc16, seal_crc, write_primary_header,
+};
+use crate::params::{ParamId, ParamValue};
+use crate::time::{CUC_P_FIELD, CucTime, TM_TIME_LEN};
+use crate::verification::{FailureNotice, NoticeDecodeError};
+
+/// Length of the TM secondary header: 7 fixed octets and the 7-octet time field.
+pub const TM_SECONDARY_HEADER_LEN: usize = 7 + TM_TIME_LEN;
+/// Shortest TM: headers and CRC, no source data.
+pub const MIN_TM_LEN: usize = PRIMARY_HEADER_LEN + TM_SECONDARY_HEADER_LEN + CRC_LEN;
+/// Largest TM source data field.
+pub const MAX_TM_SOURCE_DATA_LEN: usize = MAX_PACKET_LEN - MIN_TM_LEN;
+
+/// Validity flag bits of the ST[220] reports (u16); unassigned bits are 0.
+pub mod validity {
+    /// The centre is a measurement (not a fallback).
+    pub const CENTRE_VALID: u16 = 0x0001;
+    /// The radius (r_best and coarse) is a measurement.
+    pub const RADIUS_VALID: u16 = 0x0002;
+    /// The apparent range is a measurement.
+    pub const RANGE_VALID: u16 = 0x0004;
+    /// The centre was corrected for lens distortion.
+    pub const DISTORTION_CORRECTED: u16 = 0x0008;
+    /// The target touches the image border.
+    pub const TARGET_AT_EDGE: u16 = 0x0010;
+    /// The peak normalised correlation is below the acceptance level.
+    pub const LOW_CORRELATION: u16 = 0x0020;
+    /// The other body was masked out (centre of brightness).
+    pub const OTHER_BODY_MASKED: u16 = 0x0040;
+    /// Fewer features than requested were tracked (KLT).
+    pub const FEW_FEATURES: u16 = 0x0080;
+    /// The image was binned before processing.
+    pub const BINNED: u16 = 0x0100;
+
+    /// Every assigned bit with its name in `docs/icd.md`.
+    pub const ALL: [(u16, &str); 9] = [
+        (CENTRE_VALID, "CENTRE_VALID"),
+        (RADIUS_VALID, "RADIUS_VALID"),
+        (RANGE_VALID, "RANGE_VALID"),
+        (DISTORTION_CORRECTED, "DISTORTION_CORRECTED"),
+        (TARGET_AT_EDGE, "TARGET_AT_EDGE"),
+        (LOW_CORRELATION, "LOW_CORRELATION"),
+        (OTHER_BODY_MASKED, "OTHER_BODY_MASKED"),
+        (FEW_FEATURES, "FEW_FEATURES"),
+        (BINNED, "BINNED"),
+    ];
+}
+
+/// TM 220,1.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ClambReport {
+    pub image_id: u16,
+    pub validity: u16,
+    /// Undistorted centre (x, y) in pixels.
+    pub centre: [f32; 2],
+    pub radius: f32,
+    pub coarse_radius: f32,
+    pub apparent_range_m: f32,
+    pub peak_correlation: f32,
+    pub processing_time_us: u32,
+}
+
+/// TM 220,2.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CobReport {
+    pub image_id: u16,
+    pub validity: u16,
+    pub centre: [f32; 2],
+    pub lit_pixels: u32,
+    pub masked_pixels: u32,
+    pub processing_time_us: u32,
+}
+
+/// One tracked feature of TM 220,3.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct KltFeature {
+    pub x_ref: f32,
+    pub y_ref: f32,
+    pub x: f32,
+    pub y: f32,
+    pub quality: f32,
+}
+
+/// TM 220,3.
+#[derive(Debug, Clone, PartialEq)]
+pub struct KltReport {
+    pub image_id: u16,
+    pub reference_image_id: u16,
+    pub validity: u16,
+    pub features: Vec<KltFeature>,
+    pub processing_time_us: u32,
+}
+
+/// Most features one 220,3 can carry: (65 520 - 12) / 20.
+pub const MAX_KLT_FEATURES: usize = (MAX_TM_SOURCE_DATA_LEN - 12) / 20;
+
+/// The source data of every TM the IPU emits.
+#[derive(Debug, Clone, PartialEq)]
+pub enum TmReport {
+    /// 1,1 `request ID`.
+    AcceptanceSuccess { request_id: RequestId },
+    /// 1,2 `request ID | failure notice`.
+    AcceptanceFailure {
+        request_id: RequestId,
+        notice: FailureNotice,
+    },
+    /// 1,3 `request ID`.
+    StartSuccess { request_id: RequestId },
+    /// 1,4 `request ID | failure notice`.
+    StartFailure {
+        request_id: RequestId,
+        notice: FailureNotice,
+    },
+    /// 1,7 `request ID`.
+    CompletionSuccess { request_id: RequestId },
+    /// 1,8 `request ID | failure notice`.
+    CompletionFailure {
+        request_id: RequestId,
+        notice: FailureNotice,
+    },
+    /// 3,25 structure 1.
+    Housekeeping(IpuStatus),
+    /// 5,1..5,4 by the event's severity.
+    Event(Event),
+    /// 13,16 `transaction ID (u16) | reason (u16 failure code)`.
+    LargeUplinkAbort {
+        transaction_id: u16,
+        reason: FailureCode,
+    },
+    /// 17,2, no data.
+    AliveReport,
+    /// 20,2 `N (u16) | N x (parameter ID (u16) | value)`.
+    ParameterReport(Vec<(ParamId, ParamValue)>),
+    /// 220,1.
+    Clamb(ClambReport),
+    /// 220,2.
+    CentreOfBrightness(CobReport),
+    /// 220,3.
+    Klt(KltReport),
+}
+
+fn put_f32s(out: &mut impl ByteSink, values: &[f32]) {
+    values.iter().for_each(|v| out.put(&v.to_be_bytes()));
+}
+
+impl TmReport {
+    pub fn message_type(&self) -> MessageType {
+        match self {
+            Self::AcceptanceSuccess { .. } => MessageType::ACCEPTANCE_SUCCESS,
+            Self::AcceptanceFailure { .. } => MessageType::ACCEPTANCE_FAILURE,
+            Self::StartSuccess { .. } => MessageType::START_SUCCESS,
+            Self::StartFailure { .. } => MessageType::START_FAILURE,
+            Self::CompletionSuccess { .. } => MessageType::COMPLETION_SUCCESS,
+            Self::CompletionFailure { .. } => MessageType::COMPLETION_FAILURE,
+            Self::Housekeeping(_) => MessageType::HK_REPORT,
+            Self::Event(e) => e.id().severity().message_type(),
+            Self::LargeUplinkAbort { .. } => MessageType::LARGE_UPLINK_ABORT,
+            Self::AliveReport => MessageType::ARE_YOU_ALIVE_REPORT,
+            Self::ParameterReport(_) => MessageType::PARAMETER_REPORT,
+            Self::Clamb(_) => MessageType::CLAMB_REPORT,
+            Self::CentreOfBrightness(_) => MessageType::COB_REPORT,
+            Self::Klt(_) => MessageType::KLT_REPORT,
+        }
+    }
+
+    /// Appends the source data field.
+    pub fn write_source_data(&self, out: &mut impl ByteSink) {
+        match self {
+            Self::AcceptanceSuccess { request_id }
+            | Self::StartSuccess { request_id }
+            | Self::CompletionSuccess { request_id } => out.put(&request_id.0),
+            Self::AcceptanceFailure { request_id, notice }
+            | Self::StartFailure { request_id, notice }
+            | Self::CompletionFailure { request_id, notice } => {
+                out.put(&request_id.0);
+                notice.write(out);
+            }
+            Self::Housekeeping(status) => status.write(out),
+            Self::Event(event) => event.write(out),
+            Self::LargeUplinkAbort {
+                transaction_id,
+                reason,
+            } => out.put_u16s(&[*transaction_id, reason.value()]),
+            Self::AliveReport => {}
+            Self::ParameterReport(values) => {
+                out.put_u16s(&[values.len() as u16]);
+                for (id, value) in values {
+                    out.put_u16s(&[id.value()]);
+                    value.write(out);
+                }
+            }
+            Self::Clamb(c) => {
+                out.put_u16s(&[c.image_id, c.validity]);
+                put_f32s(
+                    out,
+                    &[
+                        c.centre[0],
+                        c.centre[1],
+                        c.radius,
+                        c.coarse_radius,
+                        c.apparent_range_m,
+                        c.peak_correlation,
+                    ],
+                );
+                out.put(&c.processing_time_us.to_be_bytes());
+            }
+            Self::CentreOfBrightness(c) => {
+                out.put_u16s(&[c.image_id, c.validity]);
+                put_f32s(out, &c.centre);
+                for v in [c.lit_pixels, c.masked_pixels, c.processing_time_us] {
+                    out.put(&v.to_be_bytes());
+                }
+            }
+            Self::Klt(k) => {
+                out.put_u16s(&[
+                    k.image_id,
+                    k.reference_image_id,
+                    k.validity,
+                    k.features.len() as u16,
+                ]);
+                for f in &k.features {
+                    put_f32s(out, &[f.x_ref, f.y_ref, f.x, f.y, f.quality]);
+                }
+                out.put(&k.processing_time_us.to_be_bytes());
+            }
+        }
+    }
+
+    /// Decodes the source data of a TM of type `message_type`, which must occupy all of `data`.
+    pub fn decode(message_type: MessageType, data: &[u8]) -> Result<Self, TmDecodeError> {
+        let mut r = Reader::new(data);
+        let r = &mut r;
+        let request_id =
+            |r: &mut Reader<'_>| -> Result<RequestId, ShortRead> { Ok(RequestId(r.array()?)) };
+        let report = match message_type {
+            MessageType::ACCEPTANCE_SUCCESS => Self::AcceptanceSuccess {
+                request_id: request_id(r)?,
+            },
+            MessageType::START_SUCCESS => Self::StartSuccess {
+                request_id: request_id(r)?,
+            },
+            MessageType::COMPLETION_SUCCESS => Self::CompletionSuccess {
+                request_id: request_id(r)?,
+            },
+            MessageType::ACCEPTANCE_FAILURE
+            | MessageType::START_FAILURE
+            | MessageType::COMPLETION_FAILURE => {
+                let request_id = request_id(r)?;
+                let notice = FailureNotice::decode(r.rest())?;
+                match message_type.subtype {
+                    2 => Self::AcceptanceFailure { request_id, notice },
+                    4 => Self::StartFailure { request_id, notice },
+                    _ => Self::CompletionFailure { request_id, notice },
+                }
+            }
+            MessageType::HK_REPORT => Self::Housekeeping(IpuStatus::decode(r.rest())?),
+            MessageType::EVENT_INFO
+            | MessageType::EVENT_LOW
+            | MessageType::EVENT_MEDIUM
+            | MessageType::EVENT_HIGH => {
+                let event = Event::decode(r.rest())?;
+                if event.id().severity().message_type() != message_type {
+                    return Err(TmDecodeError::WrongSeverity(event.id()));
+                }
+                Self::Event(event)
+            }
+            MessageType::LARGE_UPLINK_ABORT => {
+                let transaction_id = r.u16()?;
+                let raw = r.u16()?;
+                Self::LargeUplinkAbort {
+                    transaction_id,
+                    reason: FailureCode::from_value(raw).ok_or(TmDecodeError::UnknownCode(raw))?,
+                }
+            }
+            MessageType::ARE_YOU_ALIVE_REPORT => Self::AliveReport,
+            MessageType::PARAMETER_REPORT => {
+                let n = r.u16()?;
+                let mut values = Vec::with_capacity(usize::from(n).min(r.remaining() / 3));
+                for _ in 0..n {
+                    let raw = r.u16()?;
+                    let id =
+                        ParamId::from_value(raw).ok_or(TmDecodeError::UnknownParameter(raw))?;
+                    let value = ParamValue::read(id.definition().param_type, r)?
+                        .ok_or(TmDecodeError::InvalidBool)?;
+                    values.push((id, value));
+                }
+                Self::ParameterReport(values)
+            }
+            MessageType::CLAMB_REPORT => Self::Clamb(ClambReport {
+                image_id: r.u16()?,
+                validity: r.u16()?,
+                centre: [r.f32()?, r.f32()?],
+                radius: r.f32()?,
+                coarse_radius: r.f32()?,
+                apparent_range_m: r.f32()?,
+                peak_correlation: r.f32()?,
+                processing_time_us: r.u32()?,
+            }),
+            MessageType::COB_REPORT => Self::CentreOfBrightness(CobReport {
+                image_id: r.u16()?,
+                validity: r.u16()?,
+                centre: [r.f32()?, r.f32()?],
+                lit_pixels: r.u32()?,
+                masked_pixels: r.u32()?,
+                processing_time_us: r.u32()?,
+            }),
+            MessageType::KLT_REPORT => {
+                let image_id = r.u16()?;
+                let reference_image_id = r.u16()?;
+                let validity = r.u16()?;
+                let n = r.u16()?;
+                let mut features = Vec::with_capacity(usize::from(n).min(r.remaining() / 20));
+                for _ in 0..n {
+                    features.push(KltFeature {
+                        x_ref: r.f32()?,
+                        y_ref: r.f32()?,
+                        x: r.f32()?,
+                        y: r.f32()?,
+                        quality: r.f32()?,
+                    });
+                }
+                Self::Klt(KltReport {
+                    image_id,
+                    reference_image_id,
+                    validity,
+                    features,
+                    processing_time_us: r.u32()?,
+                })
+            }
+            other => return Err(TmDecodeError::UnknownMessageType(other)),
+        };
+        match r.remaining() {
+            0 => Ok(report),
+            n => Err(TmDecodeError::Trailing(n)),
+        }
+    }
+}
+
+/// A TM report with its destination ID (the source ID of the TC answered, 0 if unsolicited).
+#[derive(Debug, Clone, PartialEq)]
+pub struct TmMessage {
+    pub destination_id: u16,
+    pub report: TmReport,
+}
+
+impl TmMessage {
+    /// Unsolicited TM (HK, events): destination 0.
+    pub fn unsolicited(report: TmReport) -> Self {
+        Self {
+            destination_id: 0,
+            report,
+        }
+    }
+
+    /// Builds the packet into `buf` and returns its length. The counters advance only on success.
+    pub fn write(
+        &self,
+        counters: &TmCounters,
+        time: CucTime,
+        buf: &mut [u8],
+    ) -> Result<usize, BuildError> {
+        let header_len = PRIMARY_HEADER_LEN + TM_SECONDARY_HEADER_LEN;
+        let available = buf.len();
+        let data_len = {
+            let mut sink = SliceSink::new(buf.get_mut(header_len..).unwrap_or(&mut []));
+            self.report.write_source_data(&mut sink);
+            sink.len()
+        };
+        let len = MIN_TM_LEN + data_len;
+        if len > MAX_PACKET_LEN {
+            return Err(BuildError::Oversize { len });
+        }
+        if len > available {
+            return Err(BuildError::BufferTooSmall { len, available });
+        }
+        let message_type = self.report.message_type();
+        let (sequence_count, counter) = counters.next(message_type);
+        write_primary_header(buf, PacketType::Telemetry, APID_IPU, sequence_count, len);
+        buf[6] = 0x20; // PUS version 2, time reference status 0
+        buf[7] = message_type.service;
+        buf[8] = message_type.subtype;
+        buf[9..11].copy_from_slice(&counter.to_be_bytes());
+        buf[11..13].copy_from_slice(&self.destination_id.to_be_bytes());
+        buf[13..20].copy_from_slice(&time.with_p_field());
+        seal_crc(&mut buf[..len]);
+        Ok(len)
+    }
+
+    /// Builds the packet into a new `Vec`.
+    pub fn to_vec(&self, counters: &TmCounters, time: CucTime) -> Result<Vec<u8>, BuildError> {
+        let mut data = Vec::new();
+        self.report.write_source_data(&mut data);
+        let mut buf = vec![0u8; (MIN_TM_LEN + data.len()).min(MAX_PACKET_LEN)];
+        let len = self.write(counters, time, &mut buf)?;
+        buf.truncate(len);
+        Ok(buf)
+    }
+}
+
+/// The TM sequence count (14 bits, wrapping) and the message type counters (u16 per service
+/// type and subtype, wrapping), shared by every TM source of the IPU. Thread-safe.
+#[derive(Debug, Default)]
+pub struct TmCounters {
+    inner: Mutex<CounterState>,
+}
+
+#[derive(Debug, Default)]
+struct CounterState {
+    sequence_count: u16,
+    per_type: HashMap<MessageType, u16>,
+}
+
+impl TmCounters {
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Starts the sequence count at `first` (masked to 14 bits); for tests and restarts.
+    pub fn starting_at(first: u16) -> Self {
+        let c = Self::default();
+        c.lock().sequence_count = first & MAX_SEQUENCE_COUNT;
+        c
+    }
+
+    fn lock(&self) -> std::sync::MutexGuard<'_, CounterState> {
+        // The state is two integers updated together; a panic elsewhere cannot leave it torn.
+        self.inner.lock().unwrap_or_else(|e| e.into_inner())
+    }
+
+    /// Takes the next (sequence count, message type counter) for one TM of `message_type`.
+    pub fn next(&self, message_type: MessageType) -> (u16, u16) {
+        let mut s = self.lock();
+        let seq = s.sequence_count;
+        s.sequence_count = (seq + 1) & MAX_SEQUENCE_COUNT;
+        let c = s.per_type.entry(message_type).or_insert(0);
+        let counter = *c;
+        *c = c.wrapping_add(1);
+        (seq, counter)
+    }
+}
+
+/// The header facts of a TM.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct TmHeader {
+    pub apid: u16,
+    pub sequence_count: u16,
+    pub message_type: MessageType,
+    pub message_counter: u16,
+    pub destination_id: u16,
+    pub time: CucTime,
+}
+
+/// A checked, decoded TM.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ParsedTm {
+    pub header: TmHeader,
+    pub report: TmReport,
+}
+
+/// Why TM bytes were refused.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum TmDecodeError {
+    #[error("packet of {len} bytes is not between {MIN_TM_LEN} and {MAX_PACKET_LEN} bytes")]
+    BadLength { len: usize },
+    #[error("not a PUS-C TM header: {0}")]
+    InvalidHeader(&'static str),
+    #[error("length field declares {declared} bytes, {actual} received")]
+    LengthMismatch { declared: usize, actual: usize },
+    #[error("CRC 0x{received:04X} received, 0x{computed:04X} computed")]
+    Crc { received: u16, computed: u16 },
+    #[error("message type {0} is not emitted by the IPU")]
+    UnknownMessageType(MessageType),
+    #[error("source data: {0}")]
+    Short(#[from] ShortRead),
+    #[error("failure notice: {0}")]
+    Notice(#[from] NoticeDecodeError),
+    #[error("housekeeping: {0}")]
+    Housekeeping(#[from] HkDecodeError),
+    #[error("event: {0}")]
+    Event(#[from] EventDecodeError),
+    #[error("event {0:?} sent with the wrong severity subtype")]
+    WrongSeverity(EventId),
+    #[error("unknown failure code 0x{0:04X}")]
+    UnknownCode(u16),
+    #[error("unknown parameter 0x{0:04X}")]
+    UnknownParameter(u16),
+    #[error("boolean octet is neither 0 nor 1")]
+    InvalidBool,
+    #[error("{0} trailing byte(s)")]
+    Trailing(usize),
+}
+
+/// Checks and decodes one complete TM packet (exactly `bytes`).
+pub fn parse_tm(bytes: &[u8]) -> Result<ParsedTm, TmDecodeError> {
+    if bytes.len() < MIN_TM_LEN || bytes.len() > MAX_PACKET_LEN {
+        return Err(TmDecodeError::BadLength { len: bytes.len() });
+    }
+    let mut r = Reader::new(bytes);
+    let ph = PrimaryHeader::parse(r.array()?);
+    if ph.version != 0 || ph.packet_type != PacketType::Telemetry || !ph.secondary_header {
+        return Err(TmDecodeError::InvalidHeader(
+            "not a version-0 TM with secondary header",
+        ));
+    }
+    if ph.packet_len() != bytes.len() {
+        return Err(TmDecodeError::LengthMismatch {
+            declared: ph.packet_len(),
+            actual: bytes.len(),
+        });
+    }
+    let crc_at = bytes.len() - CRC_LEN;
+    let received = u16::from_be_bytes([bytes[crc_at], bytes[crc_at + 1]]);
+    let computed = crc16(&bytes[..crc_at]);
+    if received != computed {
+        return Err(TmDecodeError::Crc { received, computed });
+    }
+    if r.u8()? >> 4 != 2 {
+        return Err(TmDecodeError::InvalidHeader("PUS version is not 2"));
+    }
+    let message_type = MessageType::new(r.u8()?, r.u8()?);
+    let message_counter = r.u16()?;
+    let destination_id = r.u16()?;
+    if r.u8()? != CUC_P_FIELD {
+        return Err(TmDecodeError::InvalidHeader("time P-field is not 0x1E"));
+    }
+    let time = CucTime::from_t_field(r.array()?);
+    let report = TmReport::decode(message_type, &bytes[r.offset()..crc_at])?;
+    Ok(ParsedTm {
+        header: TmHeader {
+            apid: ph.apid,
+            sequence_count: ph.sequence_count,
+            message_type,
+            message_counter,
+            destination_id,
+            time,
+        },
+        report,
+    })
+}
