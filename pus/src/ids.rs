@@ -186,6 +186,16 @@ pub enum Severity {
 }
 
 impl Severity {
+    /// The name used in `docs/icd.md`.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::Info => "info",
+            Self::Low => "low",
+            Self::Medium => "medium",
+            Self::High => "high",
+        }
+    }
+
     pub const fn message_type(self) -> MessageType {
         match self {
             Self::Info => MessageType::EVENT_INFO,
@@ -279,6 +289,15 @@ pub enum FunctionId {
 
 impl FunctionId {
     pub const ALL: [Self; 3] = [Self::ProcessImage, Self::AbortProcessing, Self::DeleteImage];
+
+    /// The name used in `docs/icd.md`.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::ProcessImage => "process image",
+            Self::AbortProcessing => "abort processing",
+            Self::DeleteImage => "delete image",
+        }
+    }
 
     pub const fn value(self) -> u16 {
         self as u16
