@@ -1,0 +1,441 @@
+//! TM routing and failover between the nominal and redundant links (IPU ICD section 1), as a pure
+//! state machine: no sockets, no tasks. The link tasks hold it behind a mutex.
+//!
+//! Rules:
+//! - a reply goes out on the link its TC came in on; unsolicited TM on the active link, the one that
+//!   last carried a valid TC (nominal at start);
+//! - a TM for a link that is down goes to its partner if that is up, else into the hold queue, which
+//!   is flushed into the first link to come up;
+//! - when a link is lost, everything still queued for it (and the batch that was being written) moves
+//!   to its partner or to the hold queue, in order, and the active link switches to the partner;
+//! - all TM held (link queues and hold queue together) is bounded by `depth`. When a new TM would
+//!   exceed it, the oldest unsolicited TM is dropped; if only replies are held, the oldest reply is
+//!   dropped. The newest TM is always accepted;
+//! - the raw-CCSDS ground port is outside the pair: it gets replies to its own TCs and a copy of every
+//!   unsolicited TM while it is connected, in its own queue bounded by `depth` (oldest dropped). TM
+//!   for it while it is down is dropped.
+
+use std::collections::VecDeque;
+
+use bytes::Bytes;
+
+use crate::config::{LinkId, Route};
+use crate::event::LinkEvent;
+
+/// A TM packet waiting for a link.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub(crate) struct QueuedTm {
+    /// Submission order, to find the oldest TM across queues.
+    pub seq: u64,
+    pub route: Route,
+    pub packet: Bytes,
+}
+
+#[derive(Debug, Default)]
+struct Slot {
+    /// Generation of the connection currently serving this link, if one is up.
+    connection: Option<u64>,
+    queue: VecDeque<QueuedTm>,
+}
+
+/// Routing state of the three ports.
+#[derive(Debug)]
+pub(crate) struct Router {
+    slots: [Slot; 3],
+    hold: VecDeque<QueuedTm>,
+    active: LinkId,
+    depth: usize,
+    next_seq: u64,
+    next_generation: u64,
+    switches: u64,
+    dropped: u64,
+}
+
+/// What a writer gets when it asks for work.
+#[derive(Debug, PartialEq, Eq)]
+pub(crate) enum Batch {
+    /// The connection is no longer the one serving the link: stop.
+    Stale,
+    /// TM to write, oldest first (empty: wait for more).
+    Work(Vec<QueuedTm>),
+}
+
+impl Router {
+    pub fn new(depth: usize) -> Self {
+        Self {
+            slots: Default::default(),
+            hold: VecDeque::new(),
+            active: LinkId::Nominal,
+            depth: depth.max(1),
+            next_seq: 0,
+            next_generation: 0,
+            switches: 0,
+            dropped: 0,
+        }
+    }
+
+    pub fn is_up(&self, link: LinkId) -> bool {
+        self.slots[link.index()].connection.is_some()
+    }
+
+    pub fn active(&self) -> LinkId {
+        self.active
+    }
+
+    pub fn switches(&self) -> u64 {
+        self.switches
+    }
+
+    pub fn dropped(&self) -> u64 {
+        self.dropped
+    }
+
+    /// TM held for the failover pair (their queues and the hold queue).
+    pub fn held(&self) -> usize {
+        self.slots[0].queue.len() + self.slots[1].queue.len() + self.hold.len()
+    }
+
+    /// TM held for one port.
+    pub fn queued(&self, link: LinkId) -> usize {
+        self.slots[link.index()].queue.len()
+    }
+
+    /// A client connected on `link`. Returns the connection's generation, or `None` if the link is
+    /// already served (the new client is to be refused).
+    pub fn connect(&mut self, link: LinkId, events: &mut Vec<LinkEvent>) -> Option<u64> {
+        if self.is_up(link) {
+            return None;
+        }
+        self.next_generation += 1;
+        let generation = self.next_generation;
+        self.slots[link.index()].connection = Some(generation);
+        if link.is_spacewire() {
+            let held = std::mem::take(&mut self.hold);
+            self.slots[link.index()].queue.extend(held);
+            if !self.is_up(self.active) {
+                self.switch_to(link, events);
+            }
+        }
+        Some(generation)
+    }
+
+    /// The connection `generation` on `link` ended; `unsent` is what its writer had taken but not
+    /// written, oldest first. A stale generation is ignored.
+    pub fn disconnect(
+        &mut self,
+        link: LinkId,
+        generation: u64,
+        unsent: Vec<QueuedTm>,
+        events: &mut Vec<LinkEvent>,
+    ) -> bool {
+        let slot = &mut self.slots[link.index()];
+        if slot.connection != Some(generation) {
+            return false;
+        }
+        slot.connection = None;
+        let mut orphans: VecDeque<QueuedTm> = unsent.into();
+        orphans.extend(std::mem::take(&mut slot.queue));
+        if !link.is_spacewire() {
+            self.dropped += orphans.len() as u64;
+            return true;
+        }
+        let partner = link.partner();
+        if self.is_up(partner) {
+            // The partner's own queue is newer than what the lost link had: put ours in seq order.
+            let queue = &mut self.slots[partner.index()].queue;
+            let mut merged: Vec<QueuedTm> = orphans.into_iter().chain(queue.drain(..)).collect();
+            merged.sort_by_key(|tm| tm.seq);
+            queue.extend(merged);
+            if self.active == link {
+                self.switch_to(partner, events);
+            }
+        } else {
+            let mut merged: Vec<QueuedTm> =
+                orphans.into_iter().chain(self.hold.drain(..)).collect();
+            merged.sort_by_key(|tm| tm.seq);
+            self.hold.extend(merged);
+        }
+        true
+    }
+
+    /// The service saw a valid TC on `link`: unsolicited TM follows it (if the link is still up).
+    pub fn mark_valid_tc(&mut self, link: LinkId, events: &mut Vec<LinkEvent>) {
+        if link.is_spacewire() && link != self.active && self.is_up(link) {
+            self.switch_to(link, events);
+        }
+    }
+
+    fn switch_to(&mut self, to: LinkId, events: &mut Vec<LinkEvent>) {
+        if to != self.active {
+            events.push(LinkEvent::Switched {
+                from: self.active,
+                to,
+            });
+            self.active = to;
+            self.switches += 1;
+        }
+    }
+
+    /// Queues one TM packet. Returns the links whose writers have new work.
+    pub fn submit(
+        &mut self,
+        route: Route,
+        packet: Bytes,
+        events: &mut Vec<LinkEvent>,
+    ) -> [bool; 3] {
+        let mut wake = [false; 3];
+        let seq = self.next_seq;
+        self.next_seq += 1;
+        if route == Route::ReplyTo(LinkId::RawCcsds) || route == Route::Unsolicited {
+            let ground = LinkId::RawCcsds;
+            if self.is_up(ground) {
+                let queue = &mut self.slots[ground.index()].queue;
+                if queue.len() >= self.depth
+                    && let Some(old) = queue.pop_front()
+                {
+                    self.dropped += 1;
+                    events.push(LinkEvent::TmDropped {
+                        route: old.route,
+                        len: old.packet.len(),
+                    });
+                }
+                let packet = packet.clone();
+                queue.push_back(QueuedTm { seq, route, packet });
+                wake[ground.index()] = true;
+            } else if route == Route::ReplyTo(ground) {
+                self.dropped += 1;
+                events.push(LinkEvent::TmDropped {
+                    route,
+                    len: packet.len(),
+                });
+            }
+            if route != Route::Unsolicited {
+                return wake;
+            }
+        }
+        if self.held() >= self.depth {
+            self.drop_oldest(events);
+        }
+        let preferred = match route {
+            Route::ReplyTo(link) => link,
+            Route::Unsolicited => self.active,
+        };
+        let target = [preferred, preferred.partner()]
+            .into_iter()
+            .find(|link| self.is_up(*link));
+        let tm = QueuedTm { seq, route, packet };
+        match target {
+            Some(link) => {
+                self.slots[link.index()].queue.push_back(tm);
+                wake[link.index()] = true;
+            }
+            None => self.hold.push_back(tm),
+        }
+        wake
+    }
+
+    /// Drops the oldest unsolicited TM held for the pair, or the oldest TM if all are replies.
+    fn drop_oldest(&mut self, events: &mut Vec<LinkEvent>) {
+        let [nominal, redundant, _] = &mut self.slots;
+        let queues = [&mut nominal.queue, &mut redundant.queue, &mut self.hold];
+        let oldest_in = |queues: &[&mut VecDeque<QueuedTm>; 3], unsolicited_only: bool| {
+            queues
+                .iter()
+                .enumerate()
+                .filter_map(|(q, queue)| {
+                    queue
+                        .iter()
+                        .position(|tm| !unsolicited_only || tm.route == Route::Unsolicited)
+                        .map(|pos| (queue[pos].seq, q, pos))
+                })
+                .min()
+        };
+        let victim = oldest_in(&queues, true).or_else(|| oldest_in(&queues, false));
+        if let Some((_, q, pos)) = victim
+            && let Some(old) = queues[q].remove(pos)
+        {
+            self.dropped += 1;
+            events.push(LinkEvent::TmDropped {
+                route: old.route,
+                len: old.packet.len(),
+            });
+        }
+    }
+
+    /// Takes up to `max_bytes` (at least one packet) of queued TM for the connection `generation`.
+    pub fn take_batch(&mut self, link: LinkId, generation: u64, max_bytes: usize) -> Batch {
+        let slot = &mut self.slots[link.index()];
+        if slot.connection != Some(generation) {
+            return Batch::Stale;
+        }
+        let mut batch = Vec::new();
+        let mut bytes = 0;
+        while let Some(tm) = slot.queue.front() {
+            if !batch.is_empty() && bytes + tm.packet.len() > max_bytes {
+                break;
+            }
+            bytes += tm.packet.len();
+            batch.extend(slot.queue.pop_front());
+        }
+        Batch::Work(batch)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn tm(byte: u8) -> Bytes {
+        Bytes::from(vec![byte; 4])
+    }
+
+    fn drain(router: &mut Router, link: LinkId, generation: u64) -> Vec<u8> {
+        match router.take_batch(link, generation, usize::MAX) {
+            Batch::Work(batch) => batch.iter().map(|tm| tm.packet[0]).collect(),
+            Batch::Stale => panic!("stale connection"),
+        }
+    }
+
+    #[test]
+    fn replies_follow_their_tc_and_unsolicited_follows_the_active_link() {
+        let mut router = Router::new(16);
+        let mut events = Vec::new();
+        let nominal = router.connect(LinkId::Nominal, &mut events).unwrap();
+        let redundant = router.connect(LinkId::Redundant, &mut events).unwrap();
+        assert!(events.is_empty(), "nominal is active from the start");
+        router.submit(Route::ReplyTo(LinkId::Redundant), tm(1), &mut events);
+        router.submit(Route::Unsolicited, tm(2), &mut events);
+        router.mark_valid_tc(LinkId::Redundant, &mut events);
+        assert_eq!(
+            events,
+            vec![LinkEvent::Switched {
+                from: LinkId::Nominal,
+                to: LinkId::Redundant
+            }]
+        );
+        router.submit(Route::Unsolicited, tm(3), &mut events);
+        assert_eq!(drain(&mut router, LinkId::Nominal, nominal), vec![2]);
+        assert_eq!(drain(&mut router, LinkId::Redundant, redundant), vec![1, 3]);
+        assert_eq!(router.switches(), 1);
+    }
+
+    #[test]
+    fn lost_link_hands_its_queue_and_in_flight_batch_to_the_partner_in_order() {
+        let mut router = Router::new(16);
+        let mut events = Vec::new();
+        let nominal = router.connect(LinkId::Nominal, &mut events).unwrap();
+        let redundant = router.connect(LinkId::Redundant, &mut events).unwrap();
+        for byte in 1..=4 {
+            router.submit(Route::Unsolicited, tm(byte), &mut events);
+        }
+        router.submit(Route::ReplyTo(LinkId::Redundant), tm(5), &mut events);
+        let Batch::Work(in_flight) = router.take_batch(LinkId::Nominal, nominal, 8) else {
+            panic!()
+        };
+        assert_eq!(in_flight.len(), 2);
+        assert!(router.disconnect(LinkId::Nominal, nominal, in_flight, &mut events));
+        assert_eq!(
+            events,
+            vec![LinkEvent::Switched {
+                from: LinkId::Nominal,
+                to: LinkId::Redundant
+            }]
+        );
+        assert_eq!(
+            drain(&mut router, LinkId::Redundant, redundant),
+            vec![1, 2, 3, 4, 5]
+        );
+        assert_eq!(router.take_batch(LinkId::Nominal, nominal, 8), Batch::Stale);
+        // A stale disconnect changes nothing.
+        assert!(!router.disconnect(LinkId::Nominal, nominal, vec![], &mut events));
+    }
+
+    #[test]
+    fn tm_is_held_while_no_link_is_up_and_flushed_to_the_first_one_up() {
+        let mut router = Router::new(16);
+        let mut events = Vec::new();
+        router.submit(Route::ReplyTo(LinkId::Nominal), tm(1), &mut events);
+        router.submit(Route::Unsolicited, tm(2), &mut events);
+        assert_eq!(router.held(), 2);
+        let redundant = router.connect(LinkId::Redundant, &mut events).unwrap();
+        assert_eq!(
+            events,
+            vec![LinkEvent::Switched {
+                from: LinkId::Nominal,
+                to: LinkId::Redundant
+            }]
+        );
+        assert_eq!(drain(&mut router, LinkId::Redundant, redundant), vec![1, 2]);
+    }
+
+    #[test]
+    fn full_queues_drop_the_oldest_unsolicited_then_the_oldest_reply() {
+        let mut router = Router::new(3);
+        let mut events = Vec::new();
+        router.submit(Route::ReplyTo(LinkId::Nominal), tm(1), &mut events);
+        router.submit(Route::Unsolicited, tm(2), &mut events);
+        router.submit(Route::Unsolicited, tm(3), &mut events);
+        router.submit(Route::ReplyTo(LinkId::Nominal), tm(4), &mut events);
+        router.submit(Route::ReplyTo(LinkId::Nominal), tm(5), &mut events);
+        // 2 and 3 (unsolicited) went first; then the oldest reply, 1.
+        router.submit(Route::ReplyTo(LinkId::Nominal), tm(6), &mut events);
+        assert_eq!(router.dropped(), 3);
+        assert_eq!(router.held(), 3);
+        let nominal = router.connect(LinkId::Nominal, &mut events).unwrap();
+        assert_eq!(drain(&mut router, LinkId::Nominal, nominal), vec![4, 5, 6]);
+        let dropped: Vec<_> = events
+            .iter()
+            .filter_map(|e| match e {
+                LinkEvent::TmDropped { route, .. } => Some(*route),
+                _ => None,
+            })
+            .collect();
+        assert_eq!(
+            dropped,
+            vec![
+                Route::Unsolicited,
+                Route::Unsolicited,
+                Route::ReplyTo(LinkId::Nominal)
+            ]
+        );
+    }
+
+    #[test]
+    fn second_client_on_a_busy_link_is_refused() {
+        let mut router = Router::new(4);
+        let mut events = Vec::new();
+        assert!(router.connect(LinkId::Nominal, &mut events).is_some());
+        assert!(router.connect(LinkId::Nominal, &mut events).is_none());
+        assert!(router.connect(LinkId::Redundant, &mut events).is_some());
+    }
+
+    #[test]
+    fn ground_port_gets_its_replies_and_a_copy_of_unsolicited_tm() {
+        let mut router = Router::new(4);
+        let mut events = Vec::new();
+        let ground = router.connect(LinkId::RawCcsds, &mut events).unwrap();
+        let nominal = router.connect(LinkId::Nominal, &mut events).unwrap();
+        router.submit(Route::ReplyTo(LinkId::RawCcsds), tm(1), &mut events);
+        router.submit(Route::Unsolicited, tm(2), &mut events);
+        router.submit(Route::ReplyTo(LinkId::Nominal), tm(3), &mut events);
+        assert_eq!(drain(&mut router, LinkId::RawCcsds, ground), vec![1, 2]);
+        assert_eq!(drain(&mut router, LinkId::Nominal, nominal), vec![2, 3]);
+        assert_eq!(router.active(), LinkId::Nominal);
+        // While the ground port is down, its replies are dropped and counted.
+        router.disconnect(LinkId::RawCcsds, ground, vec![], &mut events);
+        router.submit(Route::ReplyTo(LinkId::RawCcsds), tm(4), &mut events);
+        assert_eq!(router.dropped(), 1);
+        assert_eq!(router.held(), 0);
+    }
+
+    #[test]
+    fn valid_tc_on_a_down_link_does_not_switch() {
+        let mut router = Router::new(4);
+        let mut events = Vec::new();
+        router.connect(LinkId::Nominal, &mut events);
+        router.mark_valid_tc(LinkId::Redundant, &mut events);
+        router.mark_valid_tc(LinkId::RawCcsds, &mut events);
+        assert_eq!(router.active(), LinkId::Nominal);
+        assert!(events.is_empty());
+    }
+}
