@@ -97,9 +97,21 @@ impl Shared {
             .unwrap_or_else(|poisoned| poisoned.into_inner())
     }
 
+    /// Raises an event without ever blocking a link task. Frequent per-packet events (EEP,
+    /// discards, time-codes, TM drops) only take the first half of the channel, so that a flood of
+    /// them cannot crowd out the link state events (up, down, switch, refusal, framing error).
     fn emit(&self, event: LinkEvent) {
         debug!(?event, "link event");
-        if self.events.try_send(event).is_err() {
+        let per_packet = matches!(
+            event,
+            LinkEvent::EepDiscarded { .. }
+                | LinkEvent::Discarded { .. }
+                | LinkEvent::TimeCode { .. }
+                | LinkEvent::TmDropped { .. }
+        );
+        let room = self.events.capacity();
+        let reserve = self.events.max_capacity() / 2;
+        if (per_packet && room <= reserve) || self.events.try_send(event).is_err() {
             bump(&self.events_dropped);
         }
     }

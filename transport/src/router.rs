@@ -10,7 +10,8 @@
 //!   to its partner or to the hold queue, in order, and the active link switches to the partner;
 //! - all TM held (link queues and hold queue together) is bounded by `depth`. When a new TM would
 //!   exceed it, the oldest unsolicited TM is dropped; if only replies are held, the oldest reply is
-//!   dropped. The newest TM is always accepted;
+//!   dropped. The newest TM is always accepted. The batch a writer has in flight is outside the
+//!   queues; when it comes back from a lost link the same rule trims the total to `depth`;
 //! - the raw-CCSDS ground port is outside the pair: it gets replies to its own TCs and a copy of every
 //!   unsolicited TM while it is connected, in its own queue bounded by `depth` (oldest dropped). TM
 //!   for it while it is down is dropped.
@@ -154,6 +155,10 @@ impl Router {
                 orphans.into_iter().chain(self.hold.drain(..)).collect();
             merged.sort_by_key(|tm| tm.seq);
             self.hold.extend(merged);
+        }
+        // The batch that was in flight was outside the queues: keep the bound.
+        while self.held() > self.depth {
+            self.drop_oldest(events);
         }
         true
     }
@@ -397,6 +402,31 @@ mod tests {
                 Route::Unsolicited,
                 Route::ReplyTo(LinkId::Nominal)
             ]
+        );
+    }
+
+    #[test]
+    fn batch_returned_by_a_lost_link_keeps_the_bound() {
+        let mut router = Router::new(3);
+        let mut events = Vec::new();
+        let nominal = router.connect(LinkId::Nominal, &mut events).unwrap();
+        for byte in 1..=3 {
+            router.submit(Route::Unsolicited, tm(byte), &mut events);
+        }
+        let Batch::Work(in_flight) = router.take_batch(LinkId::Nominal, nominal, 8) else {
+            panic!()
+        };
+        for byte in 4..=5 {
+            router.submit(Route::Unsolicited, tm(byte), &mut events);
+        }
+        assert_eq!(router.held(), 3);
+        router.disconnect(LinkId::Nominal, nominal, in_flight, &mut events);
+        assert_eq!(router.held(), 3);
+        assert_eq!(router.dropped(), 2);
+        let redundant = router.connect(LinkId::Redundant, &mut events).unwrap();
+        assert_eq!(
+            drain(&mut router, LinkId::Redundant, redundant),
+            vec![3, 4, 5]
         );
     }
 
