@@ -52,7 +52,9 @@ pub enum FrameError {
     PacketTooLong { len: u128, max: usize },
     #[error("time-code frame with a {0}-byte payload (2 expected)")]
     TimeCodeLength(u128),
-    /// The stream ended inside a frame or between the fragments of a packet.
+    /// The stream ended inside a frame or between the fragments of a packet. `buffered` counts
+    /// the bytes received for the unfinished packet: fragment payloads, and the header and payload
+    /// bytes of the frame cut short.
     #[error("stream closed with {buffered} bytes of an unfinished packet")]
     Truncated { buffered: usize },
     #[error("i/o error: {0}")]
@@ -100,6 +102,8 @@ pub struct SsdtpCodec {
     max_packet_len: usize,
     /// Payload of the fragments received so far for the packet in progress.
     reassembly: BytesMut,
+    /// A fragment frame was received and its packet has not ended yet (fragments may be empty).
+    packet_open: bool,
     /// Header of the frame whose payload is still arriving, already checked.
     pending: Option<RawHeader>,
 }
@@ -110,6 +114,7 @@ impl SsdtpCodec {
         Self {
             max_packet_len,
             reassembly: BytesMut::new(),
+            packet_open: false,
             pending: None,
         }
     }
@@ -146,6 +151,7 @@ impl SsdtpCodec {
 
     /// Turns the last frame of a packet into the whole packet, joining fragments if any.
     fn finish_packet(&mut self, last: BytesMut) -> Bytes {
+        self.packet_open = false;
         if self.reassembly.is_empty() {
             last.freeze()
         } else {
@@ -192,6 +198,7 @@ impl Decoder for SsdtpCodec {
             match header.flag {
                 FLAG_FRAGMENT => {
                     self.reassembly.put_slice(&payload);
+                    self.packet_open = true;
                     continue;
                 }
                 FLAG_EOP => return Ok(Some(Frame::Packet(self.finish_packet(payload)))),
@@ -216,11 +223,12 @@ impl Decoder for SsdtpCodec {
             0
         };
         let buffered = src.len() + self.reassembly.len() + header_bytes;
-        if buffered == 0 {
+        if buffered == 0 && !self.packet_open {
             Ok(None)
         } else {
             src.clear();
             self.reassembly.clear();
+            self.packet_open = false;
             self.pending = None;
             Err(FrameError::Truncated { buffered })
         }
@@ -490,6 +498,11 @@ mod tests {
         write_frame(FLAG_FRAGMENT, b"abc", &mut src);
         let err = decode_all(&mut SsdtpCodec::default(), &src).unwrap_err();
         assert!(matches!(err, FrameError::Truncated { buffered: 3 }));
+        // An empty fragment opens a packet too (found by the reference property test).
+        let mut src = BytesMut::new();
+        write_frame(FLAG_FRAGMENT, b"", &mut src);
+        let err = decode_all(&mut SsdtpCodec::default(), &src).unwrap_err();
+        assert!(matches!(err, FrameError::Truncated { buffered: 0 }));
         // A clean end of stream is not an error.
         assert_eq!(decode_all(&mut SsdtpCodec::default(), &[]).unwrap(), vec![]);
     }
