@@ -1,4 +1,90 @@
-//! The emulated HERA Image Processing Unit.
+//! The emulated HERA Image Processing Unit: the composition root.
+//!
+//! [`start`] binds the SpaceWire links (`transport`), spawns the link tasks and the IPU core
+//! ([`core`]), whose processing worker ([`worker`]) runs the algorithms of `clamb-core` on its own
+//! thread. Shutdown is graceful: the core finishes or aborts what is in flight, then the links flush
+//! the last TM and close.
 
+pub mod clock;
+pub mod config;
+pub mod core;
+pub mod processing;
 pub mod store;
+pub mod tm_sink;
 pub mod worker;
+
+use pus::params::Parameters;
+use pus::tm::TmReport;
+use tokio::task::JoinHandle;
+use transport::{CancellationToken, Links, LocalAddrs};
+
+pub use config::ServiceConfig;
+use processing::{ProcessFailure, ProcessJob};
+use worker::Processor;
+
+/// A running IPU: where it listens, and how to stop it.
+pub struct RunningIpu {
+    pub addrs: LocalAddrs,
+    shutdown: CancellationToken,
+    task: JoinHandle<()>,
+}
+
+impl RunningIpu {
+    /// Asks the IPU to stop (as SIGINT/SIGTERM do).
+    pub fn shutdown(&self) {
+        self.shutdown.cancel();
+    }
+
+    /// The token that stops the IPU.
+    pub fn shutdown_token(&self) -> CancellationToken {
+        self.shutdown.clone()
+    }
+
+    /// Waits until the IPU has flushed its TM and closed its links.
+    pub async fn stopped(self) {
+        // The task only ends by returning; a panic inside it would already have been reported.
+        let _ = self.task.await;
+    }
+}
+
+/// Binds the links and starts the IPU running the flight algorithms (`clamb-core`), with the PUS
+/// parameters initialised from `config.clamb`.
+pub async fn start_ipsw(config: &ServiceConfig) -> std::io::Result<RunningIpu> {
+    let processor = processing::IpswProcessor::new(config.clamb.clone());
+    start(config, processor, processing::initial_parameters(&config.clamb)).await
+}
+
+/// Binds the links and starts the IPU with `processor` on its worker thread.
+pub async fn start<P>(
+    config: &ServiceConfig,
+    processor: P,
+    parameters: Parameters,
+) -> std::io::Result<RunningIpu>
+where
+    P: Processor<Request = ProcessJob, Report = TmReport, Error = ProcessFailure>,
+{
+    let (links, channels) = Links::bind(config.link_config()).await?;
+    let addrs = links.local_addrs();
+    let sink = tm_sink::TmSink::new(channels.tm.clone(), clock::MissionClock::start());
+    let (core, worker_events) =
+        core::Core::new(config.core_config(), processor, parameters, &channels, sink)?;
+    let shutdown = CancellationToken::new();
+    let link_shutdown = CancellationToken::new();
+    let links_task = tokio::spawn(links.run(link_shutdown.clone()));
+    let core_shutdown = shutdown.clone();
+    let task = tokio::spawn(async move {
+        let transport::LinkChannels {
+            inbound, events, ..
+        } = channels;
+        core.run(inbound, events, worker_events, core_shutdown).await;
+        link_shutdown.cancel();
+        let _ = links_task.await;
+    });
+    tracing::info!(nominal = %addrs.nominal, redundant = %addrs.redundant,
+        raw_ccsds = ?addrs.raw_ccsds, "IPU listening");
+    Ok(RunningIpu {
+        addrs,
+        shutdown,
+        task,
+    })
+}

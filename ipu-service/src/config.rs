@@ -1,0 +1,236 @@
+//! Service configuration: a TOML file (every key optional, defaults from the ICD) and command-line
+//! overrides applied on top in `main.rs`.
+
+use std::net::SocketAddr;
+use std::path::Path;
+use std::time::Duration;
+
+use serde::{Deserialize, Serialize};
+
+use clamb_core::config::ClambConfig;
+
+use crate::core::CoreConfig;
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ServiceConfig {
+    pub links: LinkSettings,
+    pub storage: StorageSettings,
+    pub timing: TimingSettings,
+    /// CLAMB settings; those that are PUS parameters are the parameters' initial values (ST[20]).
+    pub clamb: ClambConfig,
+}
+
+/// ICD section 1.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct LinkSettings {
+    pub nominal: SocketAddr,
+    pub redundant: SocketAddr,
+    /// Raw CCSDS ground port (packets back to back, no SpaceWire framing); off when absent.
+    pub raw_ccsds: Option<SocketAddr>,
+    pub ipu_logical_address: u8,
+    pub obc_logical_address: u8,
+    /// Largest SpaceWire packet (fragments joined), bytes.
+    pub max_packet_len: usize,
+    /// Most TM packets the link layer holds at once.
+    pub tm_queue_depth: usize,
+    /// A TM write that takes longer declares the link lost (a client that does not read).
+    pub write_timeout_ms: u64,
+}
+
+/// ICD section 3, ST[13] and ST[8]: fixed slots, bounded queues.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct StorageSettings {
+    pub image_slots: usize,
+    /// Process-image requests waiting for the worker (a full queue answers "busy").
+    pub queue_depth: usize,
+    /// Uplink transfers in progress at once.
+    pub max_transfers: usize,
+    /// Largest image record accepted, bytes (12-byte header included).
+    pub max_image_record_len: usize,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct TimingSettings {
+    /// Periodic housekeeping at start (3,5 / 3,6 change it); the period is parameter HK_PERIOD_MS.
+    pub hk_enabled: bool,
+    /// On SIGINT/SIGTERM, how long a running request may go on before it is aborted.
+    pub shutdown_grace_ms: u64,
+}
+
+impl Default for ServiceConfig {
+    fn default() -> Self {
+        Self {
+            links: LinkSettings::default(),
+            storage: StorageSettings::default(),
+            timing: TimingSettings::default(),
+            clamb: ClambConfig::default(),
+        }
+    }
+}
+
+impl Default for LinkSettings {
+    fn default() -> Self {
+        let d = transport::LinkConfig::default();
+        Self {
+            nominal: d.nominal,
+            redundant: d.redundant,
+            raw_ccsds: d.raw_ccsds,
+            ipu_logical_address: d.ipu_logical_address,
+            obc_logical_address: d.obc_logical_address,
+            max_packet_len: d.max_packet_len,
+            tm_queue_depth: d.tm_queue_depth,
+            write_timeout_ms: d.write_timeout.as_millis() as u64,
+        }
+    }
+}
+
+impl Default for StorageSettings {
+    fn default() -> Self {
+        Self {
+            image_slots: 4,
+            queue_depth: 4,
+            max_transfers: 2,
+            // A 2048 x 2048 16-bit image.
+            max_image_record_len: pus::image_record::IMAGE_RECORD_HEADER_LEN + 2048 * 2048 * 2,
+        }
+    }
+}
+
+impl Default for TimingSettings {
+    fn default() -> Self {
+        Self {
+            hk_enabled: true,
+            shutdown_grace_ms: 5_000,
+        }
+    }
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum ConfigError {
+    #[error("{path}: {source}")]
+    Read {
+        path: String,
+        source: std::io::Error,
+    },
+    #[error("{path}: {source}")]
+    Parse {
+        path: String,
+        source: toml::de::Error,
+    },
+    #[error("invalid configuration: {0}")]
+    Invalid(String),
+}
+
+impl ServiceConfig {
+    pub fn load(path: &Path) -> Result<Self, ConfigError> {
+        let name = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|source| ConfigError::Read {
+            path: name.clone(),
+            source,
+        })?;
+        let config: Self = toml::from_str(&text).map_err(|source| ConfigError::Parse {
+            path: name,
+            source,
+        })?;
+        config.validate()?;
+        Ok(config)
+    }
+
+    /// Every listener on 127.0.0.1 port 0 (tests, the demo), the raw ground port on.
+    pub fn ephemeral() -> Self {
+        let e = transport::LinkConfig::ephemeral();
+        let mut config = Self::default();
+        config.links.nominal = e.nominal;
+        config.links.redundant = e.redundant;
+        config.links.raw_ccsds = e.raw_ccsds;
+        config
+    }
+
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        let s = &self.storage;
+        let positive = [
+            ("storage.image_slots", s.image_slots),
+            ("storage.queue_depth", s.queue_depth),
+            ("storage.max_transfers", s.max_transfers),
+            ("links.tm_queue_depth", self.links.tm_queue_depth),
+        ];
+        if let Some((name, _)) = positive.iter().find(|(_, v)| *v == 0) {
+            return Err(ConfigError::Invalid(format!("{name} must be at least 1")));
+        }
+        if s.max_image_record_len <= pus::image_record::IMAGE_RECORD_HEADER_LEN {
+            return Err(ConfigError::Invalid(
+                "storage.max_image_record_len must exceed the 12-byte record header".into(),
+            ));
+        }
+        self.clamb
+            .validate()
+            .map_err(|e| ConfigError::Invalid(format!("clamb: {e}")))?;
+        let min_packet = pus::ids::MAX_PACKET_LEN + 4;
+        if self.links.max_packet_len < min_packet {
+            return Err(ConfigError::Invalid(format!(
+                "links.max_packet_len must be at least {min_packet} (a maximum TC plus the \
+                 packet-transfer header)"
+            )));
+        }
+        Ok(())
+    }
+
+    pub fn link_config(&self) -> transport::LinkConfig {
+        let l = &self.links;
+        transport::LinkConfig {
+            nominal: l.nominal,
+            redundant: l.redundant,
+            raw_ccsds: l.raw_ccsds,
+            ipu_logical_address: l.ipu_logical_address,
+            obc_logical_address: l.obc_logical_address,
+            max_packet_len: l.max_packet_len,
+            tm_queue_depth: l.tm_queue_depth,
+            write_timeout: Duration::from_millis(l.write_timeout_ms),
+            ..transport::LinkConfig::default()
+        }
+    }
+
+    pub fn core_config(&self) -> CoreConfig {
+        CoreConfig {
+            image_slots: self.storage.image_slots,
+            queue_depth: self.storage.queue_depth,
+            max_transfers: self.storage.max_transfers,
+            max_image_record_len: self.storage.max_image_record_len,
+            shutdown_grace: Duration::from_millis(self.timing.shutdown_grace_ms),
+            hk_enabled: self.timing.hk_enabled,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_the_icd_values_and_round_trip_through_toml() {
+        let config = ServiceConfig::default();
+        assert_eq!(config.links.nominal.to_string(), "127.0.0.1:5600");
+        assert_eq!(config.links.redundant.to_string(), "127.0.0.1:5601");
+        assert_eq!(config.links.ipu_logical_address, 0xFE);
+        assert_eq!(config.links.max_packet_len, 70_000);
+        assert_eq!(config.storage.image_slots, 4);
+        let text = toml::to_string(&config).unwrap();
+        assert_eq!(toml::from_str::<ServiceConfig>(&text).unwrap(), config);
+        config.validate().unwrap();
+    }
+
+    #[test]
+    fn partial_files_keep_defaults_and_bad_values_are_named() {
+        let config: ServiceConfig = toml::from_str("[storage]\nimage_slots = 8\n").unwrap();
+        assert_eq!(config.storage.image_slots, 8);
+        assert_eq!(config.storage.queue_depth, 4);
+        let bad: ServiceConfig = toml::from_str("[storage]\nqueue_depth = 0\n").unwrap();
+        let err = bad.validate().unwrap_err().to_string();
+        assert!(err.contains("storage.queue_depth"), "{err}");
+        assert!(toml::from_str::<ServiceConfig>("[storage]\nslots = 1\n").is_err());
+    }
+}

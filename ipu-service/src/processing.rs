@@ -1,0 +1,172 @@
+//! What the processing worker runs: a process-image request with its images and the algorithm
+//! settings in force when it was accepted, and the failures it can end with.
+
+use std::sync::Arc;
+
+use clamb_core::clamb::{Clamb, ClambError};
+use clamb_core::config::{BodyConfig, ClambConfig, DistortionConfig};
+use clamb_core::{CancelToken, GrayImage, Vec3};
+use pus::ids::{Algorithm, Target};
+use pus::params::Parameters;
+use pus::tm::TmReport;
+
+use crate::worker::Processor;
+
+/// A process-image request, ready for the worker (images resolved from the store at acceptance, so
+/// a later delete or replace does not change what runs).
+#[derive(Debug, Clone)]
+pub struct ProcessJob {
+    pub image_id: u16,
+    pub image: Arc<GrayImage>,
+    /// KLT only: the reference image and its ID.
+    pub reference: Option<(u16, Arc<GrayImage>)>,
+    pub algorithm: Algorithm,
+    pub target: Target,
+    /// Unit vector from the target towards the Sun in the camera frame; `None`: estimate it.
+    pub sun: Option<Vec3>,
+    /// The algorithm parameters at acceptance: a later 20,3 applies to later requests only.
+    pub parameters: Arc<Parameters>,
+}
+
+/// Why a request did not produce a report.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
+pub enum ProcessFailure {
+    /// The cancel token was set (abort, deadline, shutdown).
+    #[error("cancelled")]
+    Cancelled,
+    /// The algorithm could not compute a result; `reason` is its reason code (docs/icd.md).
+    #[error("algorithm failure, reason {reason:#06x}")]
+    Algorithm { reason: u16 },
+}
+
+/// A processor's result: the 220,x report.
+pub type ProcessOutcome = Result<TmReport, ProcessFailure>;
+
+/// Reason code of an algorithm failure when the parameters in force do not make a valid algorithm
+/// configuration (the algorithms' own reason codes are below 0x0100).
+pub const REASON_INVALID_CONFIGURATION: u16 = 0x0100;
+/// Reason code of a request for an algorithm this build does not run.
+pub const REASON_UNSUPPORTED_ALGORITHM: u16 = 0x0101;
+
+/// The IP-SW entry point on the worker thread: runs the requested algorithm, keeping each
+/// algorithm's plans and buffers across requests while the geometry and settings stay the same.
+pub struct IpswProcessor {
+    base: ClambConfig,
+    clamb: Option<Clamb>,
+}
+
+impl IpswProcessor {
+    /// `base` holds the settings PUS parameters do not cover (mode, scan size, limb settings ...).
+    pub fn new(base: ClambConfig) -> Self {
+        Self { base, clamb: None }
+    }
+
+    fn run_clamb(&mut self, job: &ProcessJob, cancel: &CancelToken) -> ProcessOutcome {
+        let config = clamb_config(&self.base, &job.parameters, job.target);
+        let (width, height) = (job.image.width(), job.image.height());
+        let planned = self
+            .clamb
+            .as_ref()
+            .is_some_and(|c| c.config() == &config && c.size() == (width, height));
+        if !planned {
+            self.clamb = None;
+            let clamb = Clamb::new(&config, width, height).map_err(|_| ProcessFailure::Algorithm {
+                reason: REASON_INVALID_CONFIGURATION,
+            })?;
+            self.clamb = Some(clamb);
+        }
+        let clamb = self.clamb.as_mut().expect("planned above");
+        let report = clamb
+            .process(&job.image, job.sun, cancel)
+            .map_err(|e| match e {
+                ClambError::Cancelled => ProcessFailure::Cancelled,
+                e => ProcessFailure::Algorithm {
+                    reason: e.reason_code(),
+                },
+            })?;
+        Ok(TmReport::Clamb(pus::tm::ClambReport {
+            image_id: job.image_id,
+            validity: report.flags,
+            centre: [report.centre_x as f32, report.centre_y as f32],
+            radius: report.radius_px as f32,
+            coarse_radius: report.coarse_radius_px as f32,
+            apparent_range_m: report.range_m as f32,
+            peak_correlation: report.peak_correlation as f32,
+            processing_time_us: micros(report.elapsed),
+        }))
+    }
+}
+
+impl Processor for IpswProcessor {
+    type Request = ProcessJob;
+    type Report = TmReport;
+    type Error = ProcessFailure;
+
+    fn process(&mut self, job: &ProcessJob, cancel: &CancelToken) -> ProcessOutcome {
+        if cancel.is_cancelled() {
+            return Err(ProcessFailure::Cancelled);
+        }
+        match job.algorithm {
+            Algorithm::Clamb => self.run_clamb(job, cancel),
+            Algorithm::CentreOfBrightness | Algorithm::Klt => Err(ProcessFailure::Algorithm {
+                reason: REASON_UNSUPPORTED_ALGORITHM,
+            }),
+        }
+    }
+}
+
+fn micros(d: std::time::Duration) -> u32 {
+    u32::try_from(d.as_micros()).unwrap_or(u32::MAX)
+}
+
+/// The CLAMB configuration a request runs with: `base`, with every setting that is a PUS
+/// parameter taken from `parameters` (docs/icd.md, ST[20]).
+pub fn clamb_config(base: &ClambConfig, parameters: &Parameters, target: Target) -> ClambConfig {
+    let mut config = base.clone();
+    config.target = match target {
+        Target::Didymos => clamb_core::Target::Didymos,
+        Target::Dimorphos => clamb_core::Target::Dimorphos,
+    };
+    config.bright_threshold = f64::from(parameters.bright_pixel_threshold);
+    config.radius_factor_min = f64::from(parameters.radius_factor_min);
+    config.radius_factor_max = f64::from(parameters.radius_factor_max);
+    config.radius_count = u32::from(parameters.radius_factor_count);
+    config.binning = u32::from(parameters.binning);
+    config.opening = parameters.morphological_opening;
+    config.didymos = scaled_body(base.didymos, parameters.didymos_diameter_m);
+    config.dimorphos = scaled_body(base.dimorphos, parameters.dimorphos_diameter_m);
+    config.camera.fov_deg = f64::from(parameters.field_of_view_deg);
+    let [k1, k2, k3] = parameters.distortion_k.map(f64::from);
+    let [p1, p2] = parameters.distortion_p.map(f64::from);
+    config.camera.distortion = DistortionConfig { k1, k2, k3, p1, p2 };
+    config
+}
+
+/// The initial PUS parameters: the `pus` table defaults, with the algorithm settings of `base`.
+pub fn initial_parameters(base: &ClambConfig) -> Parameters {
+    let d = &base.camera.distortion;
+    Parameters {
+        bright_pixel_threshold: base.bright_threshold.round().clamp(0.0, 65_535.0) as u16,
+        radius_factor_min: base.radius_factor_min as f32,
+        radius_factor_max: base.radius_factor_max as f32,
+        radius_factor_count: u16::try_from(base.radius_count).unwrap_or(u16::MAX),
+        binning: u8::try_from(base.binning).unwrap_or(u8::MAX),
+        morphological_opening: base.opening,
+        didymos_diameter_m: base.didymos.mean_diameter_m as f32,
+        dimorphos_diameter_m: base.dimorphos.mean_diameter_m as f32,
+        field_of_view_deg: base.camera.fov_deg as f32,
+        distortion_k: [d.k1, d.k2, d.k3].map(|v| v as f32),
+        distortion_p: [d.p1, d.p2].map(|v| v as f32),
+        ..Parameters::default()
+    }
+}
+
+/// A body with its mean diameter set to `mean_diameter_m`, its shape (equatorial to mean ratio) kept.
+fn scaled_body(body: BodyConfig, mean_diameter_m: f32) -> BodyConfig {
+    let mean = f64::from(mean_diameter_m);
+    let ratio = body.equatorial_diameter_m / body.mean_diameter_m;
+    BodyConfig {
+        mean_diameter_m: mean,
+        equatorial_diameter_m: mean * ratio,
+    }
+}
