@@ -125,7 +125,8 @@ impl ProcessRequest {
         }
     }
 
-    fn command(&self) -> Telecommand {
+    /// The 8,1 TC of this request.
+    pub fn telecommand(&self) -> Telecommand {
         Telecommand::ProcessImage {
             image_id: self.image_id,
             algorithm: self.algorithm,
@@ -206,6 +207,17 @@ impl IpuClient {
 
     pub fn source_id(&self) -> u16 {
         self.source_id
+    }
+
+    /// The sequence count the next TC will carry.
+    pub fn next_sequence_count(&self) -> u16 {
+        self.sequence_count
+    }
+
+    /// Continues another client's numbering (a failover to the other link keeps request IDs
+    /// unique).
+    pub fn set_next_sequence_count(&mut self, sequence_count: u16) {
+        self.sequence_count = sequence_count & 0x3FFF;
     }
 
     /// Builds and sends one TC with all acknowledgement flags; returns its request ID.

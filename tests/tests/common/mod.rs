@@ -1,0 +1,102 @@
+//! Shared pieces of the black-box tests: an IPU on 127.0.0.1:0, clients on its links, and an
+//! analytic Lambert-sphere scene with known geometry (rendered here, independent of clamb-core).
+
+#![allow(dead_code)] // each test binary uses a different subset
+
+use std::time::Duration;
+
+use clamb_core::GrayImage;
+use ipu_service::{RunningIpu, ServiceConfig};
+use ipu_tools::client::IpuClient;
+use pus::tm::{ParsedTm, TmReport};
+
+pub const WAIT: Duration = Duration::from_secs(30);
+
+/// An IPU on ephemeral ports with periodic HK off (so the TM of a test is exactly its own).
+pub async fn start_ipu() -> RunningIpu {
+    start_ipu_with(quiet_config()).await
+}
+
+pub fn quiet_config() -> ServiceConfig {
+    let mut config = ServiceConfig::ephemeral();
+    config.timing.hk_enabled = false;
+    config
+}
+
+pub async fn start_ipu_with(config: ServiceConfig) -> RunningIpu {
+    ipu_service::start_ipsw(&config)
+        .await
+        .expect("IPU binds its listeners")
+}
+
+pub async fn nominal(ipu: &RunningIpu) -> IpuClient {
+    connect(ipu.addrs.nominal).await
+}
+
+pub async fn redundant(ipu: &RunningIpu) -> IpuClient {
+    connect(ipu.addrs.redundant).await
+}
+
+pub async fn connect(addr: std::net::SocketAddr) -> IpuClient {
+    let mut client = IpuClient::connect(addr).await.expect("link connects");
+    // The link-up and service events are unsolicited: wait until the link is served.
+    client.ping().await.expect("the IPU answers a ping");
+    client.drain_pending();
+    client
+}
+
+/// A Lambertian sphere of `radius` px centred at (`cx`, `cy`) lit from `sun` (unit vector from the
+/// body to the Sun, camera frame), `peak` DN at normal incidence, 4 x 4 supersampled, on a black sky.
+pub fn lambert_sphere(
+    width: usize,
+    height: usize,
+    cx: f64,
+    cy: f64,
+    radius: f64,
+    sun: [f64; 3],
+    peak: f64,
+) -> GrayImage {
+    const SS: usize = 4;
+    let mut pixels = vec![0u16; width * height];
+    for y in 0..height {
+        for x in 0..width {
+            let mut sum = 0.0;
+            for sy in 0..SS {
+                for sx in 0..SS {
+                    let u = (x as f64 - 0.5 + (sx as f64 + 0.5) / SS as f64 - cx) / radius;
+                    let v = (y as f64 - 0.5 + (sy as f64 + 0.5) / SS as f64 - cy) / radius;
+                    let rr = u * u + v * v;
+                    if rr < 1.0 {
+                        // Surface normal of the visible hemisphere (z towards the camera is -z).
+                        let n = [u, v, -(1.0 - rr).sqrt()];
+                        let cos = n[0] * sun[0] + n[1] * sun[1] + n[2] * sun[2];
+                        sum += cos.max(0.0);
+                    }
+                }
+            }
+            let value = peak * sum / (SS * SS) as f64;
+            pixels[y * width + x] = value.round().clamp(0.0, 255.0) as u16;
+        }
+    }
+    GrayImage::new(width, height, clamb_core::BitDepth::Eight, pixels).unwrap()
+}
+
+/// A unit sun vector at `phase_deg` from the line of sight, towards image azimuth `azimuth_deg`
+/// (0 = +x, 90 = +y).
+pub fn sun_at(phase_deg: f64, azimuth_deg: f64) -> [f64; 3] {
+    let (p, a) = (phase_deg.to_radians(), azimuth_deg.to_radians());
+    // The camera looks along +z; the direction to the camera from the body is -z.
+    [p.sin() * a.cos(), p.sin() * a.sin(), -p.cos()]
+}
+
+pub fn sun_f32(sun: [f64; 3]) -> [f32; 3] {
+    sun.map(|v| v as f32)
+}
+
+/// The 220,1 of a list of TM, if there is one.
+pub fn clamb_report(tms: &[ParsedTm]) -> Option<pus::tm::ClambReport> {
+    tms.iter().find_map(|tm| match tm.report {
+        TmReport::Clamb(r) => Some(r),
+        _ => None,
+    })
+}

@@ -1,0 +1,124 @@
+//! Load: 10 000 pings and 200 image requests from clients on both links at once. Every TC gets
+//! exactly one acceptance and exactly one completion; no TM is lost or duplicated; the IPU still
+//! answers afterwards.
+
+mod common;
+
+use std::collections::HashMap;
+
+use common::*;
+use ipu_tools::client::{IpuClient, ProcessRequest};
+use pus::packet::RequestId;
+use pus::tc::Telecommand;
+use pus::tm::{ParsedTm, TmReport};
+
+const PINGS_PER_LINK: usize = 5_000;
+const REQUESTS_PER_LINK: usize = 100;
+/// TCs in flight per client: enough to keep the IPU busy, within the inbound queue.
+const WINDOW: usize = 64;
+
+#[derive(Default, Debug)]
+struct Tally {
+    acceptances: u32,
+    starts: u32,
+    completions: u32,
+    failures: u32,
+    alive: u32,
+    clamb_reports: u32,
+}
+
+/// Sends `commands` with at most `WINDOW` outstanding and tallies every TM that comes back.
+async fn drive(obc: &mut IpuClient, commands: Vec<Telecommand>) -> (HashMap<RequestId, Tally>, Tally) {
+    let mut per_request: HashMap<RequestId, Tally> = HashMap::new();
+    let mut answers = Tally::default();
+    let mut outstanding = 0usize;
+    let mut sent = 0usize;
+    let total = commands.len();
+    let mut commands = commands.into_iter();
+    let mut completed = 0usize;
+    while completed < total {
+        while outstanding < WINDOW && sent < total {
+            let request = obc.send(&commands.next().unwrap()).await.unwrap();
+            assert!(per_request.insert(request, Tally::default()).is_none(), "request IDs unique");
+            outstanding += 1;
+            sent += 1;
+        }
+        let tm: ParsedTm = obc.wait_for(WAIT, |_| true).await.unwrap();
+        match tm.report {
+            TmReport::AcceptanceSuccess { request_id } => per_request.get_mut(&request_id).unwrap().acceptances += 1,
+            TmReport::StartSuccess { request_id } => per_request.get_mut(&request_id).unwrap().starts += 1,
+            TmReport::CompletionSuccess { request_id } => {
+                per_request.get_mut(&request_id).unwrap().completions += 1;
+                outstanding -= 1;
+                completed += 1;
+            }
+            TmReport::AcceptanceFailure { request_id, .. }
+            | TmReport::StartFailure { request_id, .. }
+            | TmReport::CompletionFailure { request_id, .. } => {
+                per_request.get_mut(&request_id).unwrap().failures += 1;
+                outstanding -= 1;
+                completed += 1;
+            }
+            TmReport::AliveReport => answers.alive += 1,
+            TmReport::Clamb(_) => answers.clamb_reports += 1,
+            ref other => panic!("unexpected TM under load: {other:?}"),
+        }
+    }
+    (per_request, answers)
+}
+
+async fn run_link(mut obc: IpuClient, image_id: u16, sun: [f32; 3]) -> (usize, usize) {
+    let mut commands = Vec::new();
+    for i in 0..PINGS_PER_LINK {
+        commands.push(Telecommand::Ping);
+        if i % (PINGS_PER_LINK / REQUESTS_PER_LINK) == 0 {
+            commands.push(ProcessRequest::clamb(image_id, sun).telecommand());
+        }
+    }
+    let pings = commands.iter().filter(|c| **c == Telecommand::Ping).count();
+    let processes = commands.len() - pings;
+    assert_eq!((pings, processes), (PINGS_PER_LINK, REQUESTS_PER_LINK));
+    let (per_request, answers) = drive(&mut obc, commands).await;
+    let mut busy = 0;
+    for (request, t) in &per_request {
+        match (t.acceptances, t.completions, t.failures) {
+            (1, 1, 0) => {}
+            // A process request refused because the queue was full: one 1,2 and nothing else.
+            (0, 0, 1) => busy += 1,
+            other => panic!("request {request:?}: {other:?} {t:?}"),
+        }
+    }
+    assert_eq!(answers.alive as usize, PINGS_PER_LINK, "one 17,2 per ping");
+    let done = answers.clamb_reports as usize;
+    // At most a few process requests are ever queued (they are spaced by pings), so none is busy.
+    assert_eq!(busy, 0, "no image request refused");
+    assert_eq!(done, REQUESTS_PER_LINK, "each image request ends with one 220,1");
+    // Nothing else is left for this client.
+    let rest = obc.collect_for(std::time::Duration::from_millis(300)).await.unwrap();
+    assert!(rest.is_empty(), "{rest:?}");
+    obc.ping().await.unwrap();
+    (PINGS_PER_LINK, done)
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn ten_thousand_pings_and_two_hundred_images_on_both_links() {
+    let mut config = quiet_config();
+    config.storage.queue_depth = 16;
+    let ipu = start_ipu_with(config).await;
+    let sun = sun_at(75.0, 60.0);
+    let image = lambert_sphere(256, 256, 120.0, 130.0, 60.0, sun, 200.0);
+    let mut a = nominal(&ipu).await;
+    let mut b = redundant(&ipu).await;
+    a.upload_image(1, &image).await.unwrap();
+    b.upload_image(2, &image).await.unwrap();
+    let (ra, rb) = tokio::join!(
+        run_link(a, 1, sun_f32(sun)),
+        run_link(b, 2, sun_f32(sun))
+    );
+    assert_eq!(ra.0 + rb.0, 10_000);
+    assert_eq!(ra.1 + rb.1, 200);
+    let mut after = nominal(&ipu).await;
+    after.ping().await.unwrap();
+    ipu.shutdown();
+    ipu.stopped().await;
+}

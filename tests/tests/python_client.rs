@@ -1,0 +1,69 @@
+//! Interop: an OBC written in Python on `spacepackets` (PyPI), not on our `pus`, drives the IPU over
+//! its nominal link: ping, image upload in parts, CLAMB, and a corrupted TC.
+//!
+//! If Python or spacepackets is missing the test fails when the `CI` environment variable is set,
+//! else it prints a loud note and passes (`pip install -r tests/python/requirements.txt`).
+
+mod common;
+
+use std::path::PathBuf;
+
+use common::*;
+use serde_json::Value;
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_python_spacepackets_client_is_served() {
+    let ipu = start_ipu().await;
+    let script = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("python/service_client.py");
+    let port = ipu.addrs.nominal.port().to_string();
+    let output = tokio::process::Command::new("python3")
+        .arg(&script)
+        .arg(&port)
+        .output()
+        .await;
+    let output = match output {
+        Ok(o) => o,
+        Err(e) => {
+            assert!(std::env::var_os("CI").is_none(), "python3 not runnable in CI: {e}");
+            eprintln!("NOTE: python3 not found ({e}); the service interop test did not run");
+            return;
+        }
+    };
+    if output.status.code() == Some(3) {
+        let why = String::from_utf8_lossy(&output.stderr);
+        assert!(std::env::var_os("CI").is_none(), "Python module missing in CI: {why}");
+        eprintln!("NOTE: {why}; pip install -r tests/python/requirements.txt to run this test");
+        return;
+    }
+    assert!(
+        output.status.success(),
+        "script failed: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let result: Value = serde_json::from_slice(&output.stdout).expect("one JSON object");
+    let pairs = |v: &Value| -> Vec<(u64, u64)> {
+        v.as_array()
+            .unwrap()
+            .iter()
+            .map(|p| (p[0].as_u64().unwrap(), p[1].as_u64().unwrap()))
+            .collect()
+    };
+    assert_eq!(pairs(&result["ping"]), [(1, 1), (17, 2), (1, 7)]);
+    for part in result["upload"].as_array().unwrap() {
+        assert_eq!(pairs(part), [(1, 1), (1, 7)]);
+    }
+    assert_eq!(pairs(&result["process"]), [(1, 1), (1, 3), (220, 1), (1, 7)]);
+    let clamb = &result["clamb"];
+    assert_eq!(clamb["image_id"], 21);
+    let (cx, cy) = (
+        clamb["centre"][0].as_f64().unwrap(),
+        clamb["centre"][1].as_f64().unwrap(),
+    );
+    assert!((cx - 83.25).abs() < 0.5 && (cy - 71.5).abs() < 0.5, "centre {cx}, {cy}");
+    assert!((clamb["radius"].as_f64().unwrap() - 40.0).abs() < 1.0);
+    let bad = result["bad_crc"].as_array().unwrap();
+    assert_eq!(bad.len(), 1);
+    assert_eq!((bad[0][0].as_u64(), bad[0][1].as_u64(), bad[0][2].as_u64()), (Some(1), Some(2), Some(3)));
+    ipu.shutdown();
+    ipu.stopped().await;
+}

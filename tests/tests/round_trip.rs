@@ -1,0 +1,104 @@
+//! A full image round trip through the IPU: upload a rendered sphere in large-packet parts over
+//! the nominal link, process it with CLAMB, and check the 220,1 against the scene's truth and
+//! against CLAMB run directly on the same image (the service must not change the result).
+
+mod common;
+
+use clamb_core::CancelToken;
+use clamb_core::clamb::Clamb;
+use clamb_core::config::ClambConfig;
+use common::*;
+use ipu_tools::client::ProcessRequest;
+use pus::ids::MessageType;
+use pus::tm::TmReport;
+
+#[tokio::test]
+async fn uploaded_sphere_is_centred_and_matches_direct_processing() {
+    let ipu = start_ipu().await;
+    let mut obc = nominal(&ipu).await;
+
+    let (cx, cy, radius) = (431.3, 562.8, 180.0);
+    let sun = sun_at(60.0, 30.0);
+    let image = lambert_sphere(1020, 1020, cx, cy, radius, sun, 220.0);
+    obc.upload_image(5, &image).await.expect("upload completes");
+    let result = obc
+        .process(ProcessRequest::clamb(5, sun_f32(sun)))
+        .await
+        .expect("processing completes");
+
+    // Verification order: 1,1 then 1,3 then the 220,1 then 1,7.
+    let steps: Vec<MessageType> = result
+        .verification
+        .steps
+        .iter()
+        .map(|tm| tm.header.message_type)
+        .collect();
+    assert_eq!(
+        steps,
+        [
+            MessageType::ACCEPTANCE_SUCCESS,
+            MessageType::START_SUCCESS,
+            MessageType::COMPLETION_SUCCESS
+        ]
+    );
+    let report_seq = result.verification.reports[0].header.sequence_count;
+    let completion_seq = result.verification.steps[2].header.sequence_count;
+    assert!(report_seq < completion_seq, "220,1 comes before 1,7");
+
+    let TmReport::Clamb(report) = result.report else {
+        panic!("expected a CLAMB report, got {:?}", result.report);
+    };
+    assert_eq!(report.image_id, 5);
+    assert!(
+        (f64::from(report.centre[0]) - cx).abs() < 0.5
+            && (f64::from(report.centre[1]) - cy).abs() < 0.5,
+        "centre {:?} vs truth ({cx}, {cy})",
+        report.centre
+    );
+    assert!((f64::from(report.radius) - radius).abs() < 1.0, "radius {}", report.radius);
+
+    // The same image through clamb-core directly, with the service's default configuration.
+    let config = ClambConfig::default();
+    let mut clamb = Clamb::new(&config, 1020, 1020).unwrap();
+    let direct = clamb
+        .process(&image, Some(clamb_core::Vec3::new(sun[0], sun[1], sun[2])), &CancelToken::new())
+        .unwrap();
+    assert_eq!(report.centre, [direct.centre_x as f32, direct.centre_y as f32]);
+    assert_eq!(report.radius, direct.radius_px as f32);
+    assert_eq!(report.coarse_radius, direct.coarse_radius_px as f32);
+    assert_eq!(report.apparent_range_m, direct.range_m as f32);
+    assert_eq!(report.peak_correlation, direct.peak_correlation as f32);
+    assert_eq!(report.validity, direct.flags);
+
+    ipu.shutdown();
+    ipu.stopped().await;
+}
+
+#[tokio::test]
+async fn sixteen_bit_images_and_replacement_under_the_same_id() {
+    let ipu = start_ipu().await;
+    let mut obc = nominal(&ipu).await;
+    let sun = sun_at(45.0, 200.0);
+    let eight = lambert_sphere(512, 512, 250.0, 260.0, 90.0, sun, 230.0);
+    let sixteen = clamb_core::GrayImage::new(
+        512,
+        512,
+        clamb_core::BitDepth::Sixteen,
+        lambert_sphere(512, 512, 300.0, 200.0, 90.0, sun, 230.0)
+            .pixels()
+            .iter()
+            .map(|&v| v * 257)
+            .collect(),
+    )
+    .unwrap();
+    obc.upload_image(9, &eight).await.unwrap();
+    obc.upload_image(9, &sixteen).await.unwrap(); // replaces image 9
+    let result = obc.process(ProcessRequest::clamb(9, sun_f32(sun))).await.unwrap();
+    let TmReport::Clamb(report) = result.report else {
+        panic!("{:?}", result.report)
+    };
+    assert!((report.centre[0] - 300.0).abs() < 0.5, "{:?}", report.centre);
+    assert!((report.centre[1] - 200.0).abs() < 0.5, "{:?}", report.centre);
+    ipu.shutdown();
+    ipu.stopped().await;
+}
