@@ -11,7 +11,7 @@ use transport::client::{ClientConfig, ClientError, RawCcsdsClient, SpwClient};
 use transport::frame::{self, Frame};
 use transport::{
     CancellationToken, DownReason, FramingFault, LinkChannels, LinkConfig, LinkEvent, LinkId,
-    Links, LocalAddrs, Route, ptp,
+    Links, LocalAddrs, Route, TmSendError, ptp,
 };
 
 const PATIENCE: Duration = Duration::from_secs(10);
@@ -712,4 +712,26 @@ async fn recv_raw(client: &mut RawCcsdsClient) -> Bytes {
         .expect("no TM")
         .expect("TM")
         .expect("port open")
+}
+
+#[tokio::test]
+async fn tm_that_cannot_be_framed_is_refused_at_the_sender() {
+    let ipu = Harness::default().await;
+    let max = 70_000 - 4;
+    let too_long = Bytes::from(vec![0u8; max + 1]);
+    assert_eq!(
+        ipu.channels.tm.send(Route::Unsolicited, too_long),
+        Err(TmSendError::TooLong { len: max + 1, max })
+    );
+    assert_eq!(
+        ipu.channels.tm.send(Route::Unsolicited, Bytes::new()),
+        Err(TmSendError::Empty)
+    );
+    assert!(
+        ipu.channels
+            .tm
+            .send(Route::Unsolicited, Bytes::from(vec![0u8; max]))
+            .is_ok()
+    );
+    ipu.stop().await;
 }
