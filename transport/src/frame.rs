@@ -5,7 +5,9 @@
 //! bytes. Flags: `0x00` end of a packet with EOP, `0x01` end of a packet with EEP, `0x02` fragment
 //! (concatenated until an EOP or EEP frame), `0x30` time-code (2-byte payload: code, reserved).
 //!
-//! The decoder reassembles fragments and yields one [`Frame`] per SpaceWire packet or time-code.
+//! The decoder reassembles fragments and yields one [`Frame`] per SpaceWire packet or time-code. A
+//! time-code may come between the fragments of a packet (as on a SpaceWire link, where time-codes
+//! interleave with data characters) and does not disturb the reassembly.
 //! Anything else (unknown flag, non-zero reserved byte, a packet over the configured maximum counting
 //! all its fragments, a time-code whose payload is not 2 bytes) is a [`FrameError`]: resynchronisation
 //! is not attempted, the caller closes the link. The length is checked as soon as the header is in,

@@ -4,7 +4,7 @@
 use std::time::Duration;
 
 use bytes::{BufMut, Bytes, BytesMut};
-use tokio::io::AsyncReadExt;
+use tokio::io::{AsyncReadExt, AsyncWriteExt};
 use tokio::net::TcpStream;
 use tokio::task::JoinHandle;
 use transport::client::{ClientConfig, ClientError, RawCcsdsClient, SpwClient};
@@ -733,5 +733,43 @@ async fn tm_that_cannot_be_framed_is_refused_at_the_sender() {
             .send(Route::Unsolicited, Bytes::from(vec![0u8; max]))
             .is_ok()
     );
+    ipu.stop().await;
+}
+
+#[tokio::test]
+async fn raw_port_closes_on_a_stream_it_cannot_split() {
+    let mut ipu = Harness::default().await;
+    let raw_addr = ipu.addrs.raw_ccsds.expect("raw port enabled");
+    let mut stream = TcpStream::connect(raw_addr).await.unwrap();
+    ipu.wait_event(|e| {
+        matches!(
+            e,
+            LinkEvent::Up {
+                link: LinkId::RawCcsds,
+                ..
+            }
+        )
+    })
+    .await;
+    // Packet version number 1 in the first three bits: not a CCSDS space packet.
+    stream
+        .write_all(&[0x20, 0x65, 0xC0, 0, 0, 1, 0, 0])
+        .await
+        .unwrap();
+    let event = ipu
+        .wait_event(|e| matches!(e, LinkEvent::FramingError { .. }))
+        .await;
+    assert_eq!(
+        event,
+        LinkEvent::FramingError {
+            link: LinkId::RawCcsds,
+            fault: FramingFault::PacketVersion(1)
+        }
+    );
+    let mut rest = Vec::new();
+    let read = tokio::time::timeout(PATIENCE, stream.read_to_end(&mut rest))
+        .await
+        .unwrap();
+    assert!(read.is_err() || rest.is_empty(), "closed without data");
     ipu.stop().await;
 }
