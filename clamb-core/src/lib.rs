@@ -34,3 +34,17 @@ pub enum Target {
     Didymos,
     Dimorphos,
 }
+
+pub mod calibration;
+pub mod clamb;
+pub mod config;
+pub mod correlate;
+pub mod distortion;
+pub mod limb;
+pub mod peak;
+pub mod preprocess;
+pub mod template;
+
+pub use calibration::Calibration;
+pub use clamb::{Clamb, ClambError, ClambReport};
+pub use config::{ClambConfig, ClambMode, ConfigError};

@@ -1,0 +1,696 @@
+//! The CLAMB pipeline (paper section 4, steps 1-6), in two modes:
+//!
+//! - **paper**: preprocessing (equation 1, bad pixels, opening, binning); coarse radius from the
+//!   bright-pixel count corrected by the Lambert lit fraction `(1 + cos phase) / 2`; apparent range
+//!   from the coarse radius; correlation with Lambert spheres at `radius_count` radii spanning
+//!   `[radius_factor_min, radius_factor_max] * r_coarse` at the working resolution; `r_best` from
+//!   the quadratic of equations (4)-(5); a final correlation at `r_best` gives the centre;
+//!   Brown-Conrady correction of the centre.
+//! - **improved** (default): the same steps, but the radius scan and final correlation run on the
+//!   working image binned to fit a small FFT (`scan_fft_size`), and the result seeds a sub-pixel fit
+//!   of the sun-facing limb at the working resolution ([`crate::limb`]): a circle for a spherical
+//!   body, an ellipse for an oblate one, whose major axis is the equatorial diameter. Centre,
+//!   radius (major axis scaled by mean / equatorial diameter) and range come from that fit.
+//!
+//! Without a sun vector the illumination is estimated from the lit region's moments: the lit
+//! region of a Lambert sphere has area `pi r^2 (1 + cos a) / 2` and a width across the sun
+//! direction of the full diameter (variance `r^2 / 4`), and its brightness is skewed sunward.
+//!
+//! Frames: output centre in full-resolution, undistorted pixels (DESIGN.md: origin top-left, x
+//! right, y down, centre of pixel (0, 0) at (0.0, 0.0)).
+
+use std::time::{Duration, Instant};
+
+use thiserror::Error;
+
+use crate::CancelToken;
+use crate::calibration::Calibration;
+use crate::config::{ClambConfig, ClambMode, ConfigError};
+use crate::correlate::CorrelationEngine;
+use crate::distortion::BrownConrady;
+use crate::geometry::Vec3;
+use crate::image::GrayImage;
+use crate::limb::{LimbFitter, LimbSearch, LimbShape};
+use crate::peak::best_radius;
+use crate::preprocess::{bad_pixel_replacements, bin_into, calibrate_bin_into, open3x3};
+use crate::template::SphereTemplate;
+
+/// Validity flag bits of [`ClambReport::flags`] (TM 220,1). Bits in [`flags::INVALIDATING`] make
+/// the result invalid; the others are information.
+pub mod flags {
+    /// Lit pixels touch the image border, or the fitted disc extends outside the image.
+    pub const BODY_AT_BORDER: u16 = 1 << 0;
+    /// Fewer bright pixels than `min_lit_pixels`.
+    pub const FEW_LIT_PIXELS: u16 = 1 << 1;
+    /// The quadratic radius fit had no maximum inside the scan; the best sampled radius was used.
+    pub const RADIUS_FIT_FALLBACK: u16 = 1 << 2;
+    /// The peak normalised correlation is below `min_peak_correlation`.
+    pub const LOW_PEAK: u16 = 1 << 3;
+    /// The sun direction was estimated from the image.
+    pub const SUN_ESTIMATED: u16 = 1 << 4;
+    /// Improved mode: the limb fit failed (too few lit limb points, e.g. near zero phase); the
+    /// correlation result is reported.
+    pub const LIMB_FALLBACK: u16 = 1 << 5;
+    /// Template radii were clamped to what the FFT frame holds without wrap-around.
+    pub const RADIUS_CLAMPED: u16 = 1 << 6;
+    /// Some pixels are saturated (below the fraction that rejects the image).
+    pub const SATURATED_PIXELS: u16 = 1 << 7;
+    /// The distortion model could not be inverted at the centre; the distorted centre is reported.
+    pub const DISTORTION_FAILED: u16 = 1 << 8;
+
+    /// Flags that make a result invalid.
+    pub const INVALIDATING: u16 = BODY_AT_BORDER | FEW_LIT_PIXELS | LOW_PEAK | DISTORTION_FAILED;
+
+    /// Every flag with its name, in bit order.
+    pub const NAMES: [(u16, &str); 9] = [
+        (BODY_AT_BORDER, "body_at_border"),
+        (FEW_LIT_PIXELS, "few_lit_pixels"),
+        (RADIUS_FIT_FALLBACK, "radius_fit_fallback"),
+        (LOW_PEAK, "low_peak"),
+        (SUN_ESTIMATED, "sun_estimated"),
+        (LIMB_FALLBACK, "limb_fallback"),
+        (RADIUS_CLAMPED, "radius_clamped"),
+        (SATURATED_PIXELS, "saturated_pixels"),
+        (DISTORTION_FAILED, "distortion_failed"),
+    ];
+}
+
+/// Everything TM 220,1 needs, plus diagnostics.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ClambReport {
+    /// Validity flags, see [`flags`].
+    pub flags: u16,
+    /// Body centre, full-resolution undistorted pixels.
+    pub centre_x: f64,
+    pub centre_y: f64,
+    /// Best radius (full-resolution pixels): the paper's `r_best`, or the improved chain's limb radius.
+    pub radius_px: f64,
+    /// Coarse radius from the bright-pixel count (full-resolution pixels).
+    pub coarse_radius_px: f64,
+    /// Apparent range to the body centre, metres.
+    pub range_m: f64,
+    /// Peak normalised correlation of the final correlation (0..1).
+    pub peak_correlation: f64,
+    /// Wall time of `process`.
+    pub elapsed: Duration,
+    /// The sun direction used (given, or estimated when `sun_estimated`).
+    pub sun: Vec3,
+    pub sun_estimated: bool,
+    /// Phase angle of the sun direction used, degrees.
+    pub phase_deg: f64,
+    pub mode: ClambMode,
+    /// Binning of the working image that the radius scan ran on (1 in paper mode).
+    pub scan_binning: u32,
+    /// Bright pixels counted (working resolution).
+    pub lit_pixels: u32,
+}
+
+impl ClambReport {
+    /// True when no invalidating flag is set.
+    pub fn valid(&self) -> bool {
+        self.flags & flags::INVALIDATING == 0
+    }
+
+    /// Names of the flags set.
+    pub fn flag_names(&self) -> impl Iterator<Item = &'static str> + '_ {
+        flags::NAMES
+            .iter()
+            .filter(|(bit, _)| self.flags & bit != 0)
+            .map(|(_, name)| *name)
+    }
+}
+
+/// Why no result could be computed. [`ClambError::reason_code`] is the reason code carried in the
+/// failure data of an algorithm failure (ICD failure code 0x0020).
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum ClambError {
+    #[error("image is {actual_width} x {actual_height}, CLAMB was planned for {width} x {height}")]
+    ImageSizeMismatch {
+        width: usize,
+        height: usize,
+        actual_width: usize,
+        actual_height: usize,
+    },
+    #[error("blank image: no pixel above the bright threshold {threshold} (maximum {max})")]
+    BlankImage { max: f64, threshold: f64 },
+    #[error("saturated image: {:.1} % of the pixels are at full scale", fraction * 100.0)]
+    SaturatedImage { fraction: f64 },
+    #[error("body not found: no template correlates positively with the image")]
+    BodyNotFound,
+    #[error("invalid sun vector ({x}, {y}, {z}): must be finite and non-zero")]
+    InvalidSunVector { x: f64, y: f64, z: f64 },
+    #[error("cancelled")]
+    Cancelled,
+}
+
+impl ClambError {
+    /// Reason code for the algorithm-failure report (project-defined, stable).
+    pub fn reason_code(&self) -> u16 {
+        match self {
+            ClambError::BlankImage { .. } => 1,
+            ClambError::SaturatedImage { .. } => 2,
+            ClambError::BodyNotFound => 3,
+            ClambError::InvalidSunVector { .. } => 4,
+            ClambError::Cancelled => 5,
+            ClambError::ImageSizeMismatch { .. } => 6,
+        }
+    }
+}
+
+/// CLAMB planned for one image geometry: FFT plans and all buffers are made here, once.
+#[derive(Debug)]
+pub struct Clamb {
+    config: ClambConfig,
+    calibration: Calibration,
+    /// Row-major indices of the bad pixels, sorted, and their replacement values per frame.
+    bad_indices: Vec<usize>,
+    bad_values: Vec<f32>,
+    width: usize,
+    height: usize,
+    binning: usize,
+    work_width: usize,
+    work_height: usize,
+    /// The preprocessed image at the working resolution.
+    work: Vec<f32>,
+    row_a: Vec<f32>,
+    row_b: Vec<f32>,
+    /// Improved mode: the binned scan image (`scan_fft_size^2`); empty in paper mode.
+    scan: Vec<f32>,
+    engine: CorrelationEngine,
+    radii: Vec<f64>,
+    scores: Vec<f64>,
+    limb: LimbFitter,
+    distortion: BrownConrady,
+    focal_length: f64,
+}
+
+/// Image-plane statistics of the bright pixels.
+struct LitStats {
+    count: u32,
+    at_border: bool,
+    max: f32,
+}
+
+impl Clamb {
+    /// Plans CLAMB for `width x height` images with identity calibration.
+    pub fn new(config: &ClambConfig, width: usize, height: usize) -> Result<Self, ConfigError> {
+        Self::with_calibration(config, width, height, Calibration::identity())
+    }
+
+    /// Plans CLAMB with calibration data (bias, gain at full resolution; bad pixels).
+    pub fn with_calibration(
+        config: &ClambConfig,
+        width: usize,
+        height: usize,
+        calibration: Calibration,
+    ) -> Result<Self, ConfigError> {
+        config.validate()?;
+        if width > 8192 || height > 8192 {
+            return Err(ConfigError::ImageTooLarge { width, height });
+        }
+        let binning = config.binning as usize;
+        let (work_width, work_height) = (width / binning, height / binning);
+        if work_width < 16 || work_height < 16 {
+            return Err(ConfigError::ImageTooSmall {
+                width,
+                height,
+                binning: config.binning,
+            });
+        }
+        for (what, matrix) in [("bias", &calibration.bias), ("gain", &calibration.gain)] {
+            if let Some(m) = matrix
+                && m.len() != width * height
+            {
+                return Err(ConfigError::CalibrationSize {
+                    what,
+                    expected: width * height,
+                    actual: m.len(),
+                });
+            }
+        }
+        let mut bad_indices = Vec::with_capacity(calibration.bad_pixels.len());
+        for &(x, y) in &calibration.bad_pixels {
+            if x >= width || y >= height {
+                return Err(ConfigError::BadPixelOutside {
+                    x,
+                    y,
+                    width,
+                    height,
+                });
+            }
+            bad_indices.push(y * width + x);
+        }
+        bad_indices.sort_unstable();
+        bad_indices.dedup();
+        let largest = work_width.max(work_height);
+        let (engine, scan) = match config.mode {
+            ClambMode::Paper => {
+                // Templates up to the factor-max of a body filling the frame fit without wrap.
+                let reach =
+                    SphereTemplate::reach_for(0.5 * largest as f64 * config.radius_factor_max);
+                let n = (largest + reach).max(2 * reach + 1).next_power_of_two();
+                (
+                    CorrelationEngine::new(n, work_width, work_height),
+                    Vec::new(),
+                )
+            }
+            ClambMode::Improved => {
+                let n = config.scan_fft_size;
+                (CorrelationEngine::new(n, n, n), vec![0.0; n * n])
+            }
+        };
+        let focal_length = config.camera.focal_length(width);
+        let principal = config.camera.principal(width, height);
+        let count = config.radius_count as usize;
+        Ok(Self {
+            bad_values: vec![0.0; bad_indices.len()],
+            bad_indices,
+            calibration,
+            width,
+            height,
+            binning,
+            work_width,
+            work_height,
+            work: vec![0.0; work_width * work_height],
+            row_a: vec![0.0; work_width],
+            row_b: vec![0.0; work_width],
+            scan,
+            engine,
+            radii: vec![0.0; count],
+            scores: vec![0.0; count],
+            limb: LimbFitter::new(1440),
+            distortion: BrownConrady::new(config.camera.distortion, focal_length, principal),
+            focal_length,
+            config: config.clone(),
+        })
+    }
+
+    pub fn config(&self) -> &ClambConfig {
+        &self.config
+    }
+
+    /// The image size this instance was planned for.
+    pub fn size(&self) -> (usize, usize) {
+        (self.width, self.height)
+    }
+
+    /// Runs CLAMB on `image`. `sun` is the unit vector from the body towards the Sun in the camera
+    /// frame (it is normalised here); `None` estimates it from the image.
+    pub fn process(
+        &mut self,
+        image: &GrayImage,
+        sun: Option<Vec3>,
+        cancel: &CancelToken,
+    ) -> Result<ClambReport, ClambError> {
+        let started = Instant::now();
+        if image.width() != self.width || image.height() != self.height {
+            return Err(ClambError::ImageSizeMismatch {
+                width: self.width,
+                height: self.height,
+                actual_width: image.width(),
+                actual_height: image.height(),
+            });
+        }
+        let given_sun = match sun {
+            Some(s) => Some(s.normalized().ok_or(ClambError::InvalidSunVector {
+                x: s.x,
+                y: s.y,
+                z: s.z,
+            })?),
+            None => None,
+        };
+        let full_scale = image.bit_depth().max_value();
+        let saturated = image.pixels().iter().filter(|&&p| p == full_scale).count();
+        let saturated_fraction = saturated as f64 / image.pixels().len() as f64;
+        if saturated_fraction > self.config.max_saturated_fraction {
+            return Err(ClambError::SaturatedImage {
+                fraction: saturated_fraction,
+            });
+        }
+        let mut flags = 0u16;
+        if saturated > 0 {
+            flags |= flags::SATURATED_PIXELS;
+        }
+
+        self.preprocess(image);
+        let threshold = (self.config.bright_threshold * full_scale as f64 / 255.0) as f32;
+        let lit = self.lit_stats(threshold);
+        if lit.count == 0 {
+            return Err(ClambError::BlankImage {
+                max: lit.max as f64,
+                threshold: threshold as f64,
+            });
+        }
+        if lit.count < self.config.min_lit_pixels {
+            flags |= flags::FEW_LIT_PIXELS;
+        }
+        if lit.at_border {
+            flags |= flags::BODY_AT_BORDER;
+        }
+        let (sun, sun_estimated) = match given_sun {
+            Some(s) => (s, false),
+            None => {
+                flags |= flags::SUN_ESTIMATED;
+                (self.estimate_sun(threshold), true)
+            }
+        };
+        let cos_phase = (-sun.z).clamp(-1.0, 1.0);
+        let lit_fraction = (0.5 * (1.0 + cos_phase)).max(0.05);
+        let coarse_work = (lit.count as f64 / (std::f64::consts::PI * lit_fraction)).sqrt();
+
+        // Radius scan and final correlation.
+        let scan_binning = match self.config.mode {
+            ClambMode::Paper => 1,
+            ClambMode::Improved => self.bin_for_scan(coarse_work),
+        };
+        let (scan_width, scan_height) = match self.config.mode {
+            ClambMode::Paper => {
+                self.engine
+                    .load_image(&self.work, self.work_width, self.work_height);
+                (self.work_width, self.work_height)
+            }
+            ClambMode::Improved => {
+                let size = bin_into(
+                    &self.work,
+                    self.work_width,
+                    self.work_height,
+                    scan_binning,
+                    &mut self.scan,
+                );
+                let n = size.0 * size.1;
+                self.engine.load_image(&self.scan[..n], size.0, size.1);
+                size
+            }
+        };
+        let max_radius = {
+            let reach = self.engine.max_reach(scan_width, scan_height);
+            // The largest radius whose reach_for() fits.
+            ((reach.saturating_sub(3)) as f64 / (1.0 + SphereTemplate::MARGIN)).max(1.0)
+        };
+        let coarse_scan = coarse_work / scan_binning as f64;
+        let count = self.radii.len();
+        let (fmin, fmax) = (self.config.radius_factor_min, self.config.radius_factor_max);
+        for i in 0..count {
+            let f = fmin + (fmax - fmin) * i as f64 / (count - 1) as f64;
+            let mut r = (coarse_scan * f).max(1.0);
+            if r > max_radius {
+                r = max_radius;
+                flags |= flags::RADIUS_CLAMPED;
+            }
+            self.radii[i] = r;
+        }
+        for i in 0..count {
+            if cancel.is_cancelled() {
+                return Err(ClambError::Cancelled);
+            }
+            let template = SphereTemplate::new(self.radii[i], sun);
+            let image = match self.config.mode {
+                ClambMode::Paper => &self.work[..],
+                ClambMode::Improved => &self.scan[..scan_width * scan_height],
+            };
+            self.scores[i] = self
+                .engine
+                .correlate(image, &template)
+                .map_or(0.0, |p| p.score);
+        }
+        let (r_best_scan, fallback) = best_radius(&self.radii, &self.scores);
+        if fallback.is_some() {
+            flags |= flags::RADIUS_FIT_FALLBACK;
+        }
+        if cancel.is_cancelled() {
+            return Err(ClambError::Cancelled);
+        }
+        let template = SphereTemplate::new(r_best_scan, sun);
+        let image = match self.config.mode {
+            ClambMode::Paper => &self.work[..],
+            ClambMode::Improved => &self.scan[..scan_width * scan_height],
+        };
+        let peak = self
+            .engine
+            .correlate(image, &template)
+            .ok_or(ClambError::BodyNotFound)?;
+
+        // Scan pixels -> working pixels.
+        let sb = scan_binning as f64;
+        let mut x = (peak.x + 0.5) * sb - 0.5;
+        let mut y = (peak.y + 0.5) * sb - 0.5;
+        let mut radius = r_best_scan * sb;
+        let body = self.config.body();
+        let f_work = self.focal_length / self.binning as f64;
+        let mut range = f_work * 0.5 * body.mean_diameter_m / coarse_work;
+
+        if self.config.mode == ClambMode::Improved {
+            let search = LimbSearch {
+                x,
+                y,
+                radius,
+                inner: 0.4 * radius + 2.0 * sb,
+                outer: 0.15 * radius + 2.0 * sb + 2.0,
+                sun_x: sun.x,
+                sun_y: sun.y,
+                min_incidence: self.config.limb_min_incidence,
+                bright_threshold: threshold,
+            };
+            let shape = if body.is_spherical() {
+                LimbShape::Circle
+            } else {
+                LimbShape::Ellipse
+            };
+            match self.limb.fit(
+                &self.work,
+                self.work_width,
+                self.work_height,
+                &search,
+                shape,
+            ) {
+                Some(fit) => {
+                    x = fit.x;
+                    y = fit.y;
+                    radius = fit.semi_major * body.mean_diameter_m / body.equatorial_diameter_m;
+                    range = f_work * 0.5 * body.equatorial_diameter_m / fit.semi_major;
+                }
+                None => flags |= flags::LIMB_FALLBACK,
+            }
+        }
+        if x - radius < -0.5
+            || y - radius < -0.5
+            || x + radius > self.work_width as f64 - 0.5
+            || y + radius > self.work_height as f64 - 0.5
+        {
+            flags |= flags::BODY_AT_BORDER;
+        }
+
+        // Working pixels -> full-resolution pixels, then undistort.
+        let b = self.binning as f64;
+        let (xd, yd) = ((x + 0.5) * b - 0.5, (y + 0.5) * b - 0.5);
+        let (centre_x, centre_y) = match self.distortion.undistort(xd, yd) {
+            Some(c) => c,
+            None => {
+                flags |= flags::DISTORTION_FAILED;
+                (xd, yd)
+            }
+        };
+        if peak.score < self.config.min_peak_correlation {
+            flags |= flags::LOW_PEAK;
+        }
+        Ok(ClambReport {
+            flags,
+            centre_x,
+            centre_y,
+            radius_px: radius * b,
+            coarse_radius_px: coarse_work * b,
+            range_m: range,
+            peak_correlation: peak.score,
+            elapsed: started.elapsed(),
+            sun,
+            sun_estimated,
+            phase_deg: cos_phase.acos().to_degrees(),
+            mode: self.config.mode,
+            scan_binning: scan_binning as u32,
+            lit_pixels: lit.count,
+        })
+    }
+
+    /// The smallest integer binning of the working image whose scan image and largest template
+    /// fit the scan FFT without wrap-around.
+    fn bin_for_scan(&self, coarse_work: f64) -> usize {
+        let n = self.engine.size();
+        let largest = self.work_width.max(self.work_height);
+        let r_max = coarse_work * self.config.radius_factor_max;
+        let mut b = (largest.div_ceil(n)).max(1);
+        loop {
+            let (w, h) = (self.work_width / b, self.work_height / b);
+            let reach = SphereTemplate::reach_for(r_max / b as f64);
+            if (w < 8 || h < 8) || self.engine.fits(w, h, reach) {
+                return b;
+            }
+            b += 1;
+        }
+    }
+
+    /// Equation (1) and the bad-pixel correction at full resolution, streamed into the working
+    /// image with the configured binning, then the opening (at the working resolution).
+    fn preprocess(&mut self, image: &GrayImage) {
+        bad_pixel_replacements(
+            image,
+            &self.calibration,
+            &self.bad_indices,
+            &mut self.bad_values,
+        );
+        calibrate_bin_into(
+            image,
+            &self.calibration,
+            &self.bad_indices,
+            &self.bad_values,
+            self.binning,
+            &mut self.work,
+        );
+        if self.config.opening {
+            open3x3(
+                &mut self.work,
+                self.work_width,
+                self.work_height,
+                &mut self.row_a,
+                &mut self.row_b,
+            );
+        }
+    }
+
+    fn lit_stats(&self, threshold: f32) -> LitStats {
+        let (w, h) = (self.work_width, self.work_height);
+        let mut count = 0u32;
+        let mut at_border = false;
+        let mut max = f32::MIN;
+        for (y, row) in self.work.chunks_exact(w).enumerate() {
+            let edge_row = y == 0 || y + 1 == h;
+            for (x, &v) in row.iter().enumerate() {
+                max = max.max(v);
+                if v > threshold {
+                    count += 1;
+                    at_border |= edge_row || x == 0 || x + 1 == w;
+                }
+            }
+        }
+        LitStats {
+            count,
+            at_border,
+            max,
+        }
+    }
+
+    /// Illumination from the lit region's moments (see the module documentation). A first pass
+    /// finds the lit centroid; the second keeps only lit pixels within 1.6 radii of it (a radius
+    /// from the lit count at 90 deg phase), so that a second body farther away does not count.
+    fn estimate_sun(&self, threshold: f32) -> Vec3 {
+        let all = self.lit_moments(threshold, None);
+        let reach = 1.6 * (2.0 * all.n / std::f64::consts::PI).sqrt();
+        let m = self.lit_moments(threshold, Some((all.mx, all.my, reach)));
+        let mean = 0.5 * (m.cxx + m.cyy);
+        let spread = (0.25 * (m.cxx - m.cyy).powi(2) + m.cxy * m.cxy).sqrt();
+        let major = mean + spread;
+        // Eigenvector of the minor eigenvalue: the sun axis.
+        let minor = mean - spread;
+        let (mut ex, mut ey) = if m.cxy.abs() > 1e-12 {
+            (minor - m.cyy, m.cxy)
+        } else if m.cxx <= m.cyy {
+            (1.0, 0.0)
+        } else {
+            (0.0, 1.0)
+        };
+        let norm = ex.hypot(ey);
+        ex /= norm;
+        ey /= norm;
+        if (m.bx - m.mx) * ex + (m.by - m.my) * ey < 0.0 {
+            ex = -ex;
+            ey = -ey;
+        }
+        let radius2 = 4.0 * major;
+        let cos_phase = (2.0 * m.n / (std::f64::consts::PI * radius2) - 1.0).clamp(-1.0, 1.0);
+        let sin_phase = (1.0 - cos_phase * cos_phase).sqrt();
+        Vec3::new(sin_phase * ex, sin_phase * ey, -cos_phase)
+    }
+
+    /// Count, centroid, covariance and brightness centroid of the lit pixels, optionally only
+    /// those within `(x, y, radius)`.
+    fn lit_moments(&self, threshold: f32, within: Option<(f64, f64, f64)>) -> Moments {
+        let w = self.work_width;
+        let (mut n, mut sx, mut sy, mut sxx, mut syy, mut sxy) = (0.0f64, 0.0, 0.0, 0.0, 0.0, 0.0);
+        let (mut bw, mut bx, mut by) = (0.0f64, 0.0, 0.0);
+        for (y, row) in self.work.chunks_exact(w).enumerate() {
+            let yf = y as f64;
+            for (x, &v) in row.iter().enumerate() {
+                let xf = x as f64;
+                if v <= threshold || within.is_some_and(|(cx, cy, r)| (xf - cx).hypot(yf - cy) > r)
+                {
+                    continue;
+                }
+                n += 1.0;
+                sx += xf;
+                sy += yf;
+                sxx += xf * xf;
+                syy += yf * yf;
+                sxy += xf * yf;
+                let v = v as f64;
+                bw += v;
+                bx += v * xf;
+                by += v * yf;
+            }
+        }
+        let n = n.max(1.0);
+        let (mx, my) = (sx / n, sy / n);
+        Moments {
+            n,
+            mx,
+            my,
+            cxx: sxx / n - mx * mx,
+            cyy: syy / n - my * my,
+            cxy: sxy / n - mx * my,
+            bx: bx / bw.max(1e-30),
+            by: by / bw.max(1e-30),
+        }
+    }
+}
+
+struct Moments {
+    n: f64,
+    mx: f64,
+    my: f64,
+    cxx: f64,
+    cyy: f64,
+    cxy: f64,
+    bx: f64,
+    by: f64,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn reason_codes_are_distinct() {
+        let errors = [
+            ClambError::BlankImage {
+                max: 0.0,
+                threshold: 20.0,
+            },
+            ClambError::SaturatedImage { fraction: 1.0 },
+            ClambError::BodyNotFound,
+            ClambError::InvalidSunVector {
+                x: 0.0,
+                y: 0.0,
+                z: 0.0,
+            },
+            ClambError::Cancelled,
+            ClambError::ImageSizeMismatch {
+                width: 1,
+                height: 1,
+                actual_width: 2,
+                actual_height: 2,
+            },
+        ];
+        let mut codes: Vec<u16> = errors.iter().map(ClambError::reason_code).collect();
+        codes.sort_unstable();
+        codes.dedup();
+        assert_eq!(codes.len(), errors.len());
+    }
+}

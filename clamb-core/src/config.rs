@@ -1,0 +1,452 @@
+//! CLAMB configuration: thresholds, radius scan, binning, opening, body sizes, camera geometry and
+//! distortion (paper section 4; defaults from the paper and DESIGN.md's reference scenario).
+//!
+//! The configuration is a plain struct so the service can change single fields from PUS parameters
+//! and call [`ClambConfig::validate`]; it loads from TOML with every field optional (missing fields
+//! take the documented default). `ClambConfig::flight()` is the flight preset: 1020 x 1020 binned by
+//! 2 to 510 x 510 (padded 512 x 512 in the paper's flight build).
+//!
+//! Example TOML (all keys optional):
+//! ```toml
+//! mode = "improved"          # or "paper"
+//! target = "didymos"         # or "dimorphos"
+//! bright_threshold = 20.0    # 8-bit DN (scaled by 257 for 16-bit images)
+//! radius_factor_min = 0.75
+//! radius_factor_max = 1.25
+//! radius_count = 9
+//! binning = 1
+//! opening = true
+//! [camera]
+//! fov_deg = 5.5
+//! [camera.distortion]
+//! k1 = 0.0
+//! [didymos]
+//! mean_diameter_m = 765.0
+//! equatorial_diameter_m = 850.0
+//! ```
+
+use serde::{Deserialize, Serialize};
+use thiserror::Error;
+
+use crate::Target;
+
+/// Which processing chain runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum ClambMode {
+    /// The paper's chain (section 4): every correlation at the working resolution, centre and radius
+    /// from the correlation, apparent range from the coarse radius.
+    Paper,
+    /// Radius scan on a reduced image, then a sub-pixel fit of the sun-facing (sharp) limb at the
+    /// working resolution: removes the sphere-circumscribing radius bias and the centre shift along
+    /// the sun direction that follows from it.
+    #[default]
+    Improved,
+}
+
+/// Brown-Conrady coefficients on normalised coordinates ((u - cx) / f, (v - cy) / f).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+#[serde(default, deny_unknown_fields)]
+pub struct DistortionConfig {
+    pub k1: f64,
+    pub k2: f64,
+    pub k3: f64,
+    pub p1: f64,
+    pub p2: f64,
+}
+
+/// Camera geometry. The focal length follows from the field of view across the image width:
+/// `f = (width / 2) / tan(fov / 2)` (10 617 px for 1020 px and 5.5 deg), unless given explicitly.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct CameraConfig {
+    /// Full field of view across the image width, degrees.
+    pub fov_deg: f64,
+    /// Focal length in full-resolution pixels; `None` derives it from `fov_deg` and the image width.
+    pub focal_length_px: Option<f64>,
+    /// Principal point in full-resolution pixels; `None` is the image centre ((w - 1) / 2, (h - 1) / 2).
+    pub principal_point: Option<[f64; 2]>,
+    pub distortion: DistortionConfig,
+}
+
+impl Default for CameraConfig {
+    fn default() -> Self {
+        Self {
+            fov_deg: 5.5,
+            focal_length_px: None,
+            principal_point: None,
+            distortion: DistortionConfig::default(),
+        }
+    }
+}
+
+impl CameraConfig {
+    /// Focal length in full-resolution pixels for an image `width` pixels wide.
+    pub fn focal_length(&self, width: usize) -> f64 {
+        self.focal_length_px
+            .unwrap_or_else(|| (width as f64 / 2.0) / (self.fov_deg.to_radians() / 2.0).tan())
+    }
+
+    /// Principal point in full-resolution pixels for a `width` x `height` image.
+    pub fn principal(&self, width: usize, height: usize) -> (f64, f64) {
+        match self.principal_point {
+            Some([x, y]) => (x, y),
+            None => ((width as f64 - 1.0) / 2.0, (height as f64 - 1.0) / 2.0),
+        }
+    }
+}
+
+/// Size of a target body.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BodyConfig {
+    /// Volume-equivalent (mean) diameter, metres: the truth radius is its half, projected.
+    pub mean_diameter_m: f64,
+    /// Equatorial (largest) diameter, metres: what the silhouette's major axis shows. Equal to
+    /// `mean_diameter_m` for a sphere, in which case the improved chain fits a circle to the limb.
+    pub equatorial_diameter_m: f64,
+}
+
+impl BodyConfig {
+    pub const DIDYMOS: Self = Self {
+        mean_diameter_m: 765.0,
+        equatorial_diameter_m: 850.0,
+    };
+    pub const DIMORPHOS: Self = Self {
+        mean_diameter_m: 151.0,
+        equatorial_diameter_m: 175.5,
+    };
+
+    /// A spherical body of `diameter_m`.
+    pub fn sphere(diameter_m: f64) -> Self {
+        Self {
+            mean_diameter_m: diameter_m,
+            equatorial_diameter_m: diameter_m,
+        }
+    }
+
+    /// True when the improved chain treats the body as a sphere (circle fit on the limb).
+    pub fn is_spherical(&self) -> bool {
+        (self.equatorial_diameter_m - self.mean_diameter_m).abs() <= 1e-9 * self.mean_diameter_m
+    }
+}
+
+/// All CLAMB settings. Every field has a documented default ([`ClambConfig::default`]).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ClambConfig {
+    /// Processing chain (default: improved).
+    pub mode: ClambMode,
+    /// Which body's size is used for the range (default: Didymos).
+    pub target: Target,
+    /// A pixel is "bright" above this value, in 8-bit DN (scaled by 257 for 16-bit images). Default 20.
+    pub bright_threshold: f64,
+    /// Fewer bright pixels than this: the report is flagged `FEW_LIT_PIXELS` (default 50).
+    pub min_lit_pixels: u32,
+    /// A fraction of saturated pixels above this makes the image unusable (default 0.5).
+    pub max_saturated_fraction: f64,
+    /// Template radii span `[min, max] * r_coarse` (default 0.75 .. 1.25, the paper's +-25 %).
+    pub radius_factor_min: f64,
+    pub radius_factor_max: f64,
+    /// Number of template radii (default 9, at least 3).
+    pub radius_count: u32,
+    /// Block binning of the input before everything else (1 = full resolution, flight preset 2).
+    pub binning: u32,
+    /// 3 x 3 grey morphological opening (removes bright objects smaller than 3 px). Default on.
+    pub opening: bool,
+    /// A peak normalised correlation below this flags `LOW_PEAK` (default 0.5).
+    pub min_peak_correlation: f64,
+    /// Improved chain: side of the square FFT the radius scan runs on; the working image is binned
+    /// by the smallest integer factor that fits it with the template reach (default 256).
+    pub scan_fft_size: usize,
+    /// Improved chain: limb directions are used when the limb's Lambert incidence (limb normal .
+    /// sun) is at least this (default 0.35; the terminator side is excluded).
+    pub limb_min_incidence: f64,
+    pub camera: CameraConfig,
+    pub didymos: BodyConfig,
+    pub dimorphos: BodyConfig,
+}
+
+impl Default for ClambConfig {
+    fn default() -> Self {
+        Self {
+            mode: ClambMode::Improved,
+            target: Target::Didymos,
+            bright_threshold: 20.0,
+            min_lit_pixels: 50,
+            max_saturated_fraction: 0.5,
+            radius_factor_min: 0.75,
+            radius_factor_max: 1.25,
+            radius_count: 9,
+            binning: 1,
+            opening: true,
+            min_peak_correlation: 0.5,
+            scan_fft_size: 256,
+            limb_min_incidence: 0.35,
+            camera: CameraConfig::default(),
+            didymos: BodyConfig::DIDYMOS,
+            dimorphos: BodyConfig::DIMORPHOS,
+        }
+    }
+}
+
+/// A configuration value out of its valid range.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum ConfigError {
+    #[error("{field} = {value} is outside its valid range ({range})")]
+    OutOfRange {
+        field: &'static str,
+        value: f64,
+        range: &'static str,
+    },
+    #[error("radius_factor_min {min} must be below radius_factor_max {max}")]
+    RadiusFactorOrder { min: f64, max: f64 },
+    #[error(
+        "image {width} x {height} is too small for binning {binning} (needs at least 16 x 16 after binning)"
+    )]
+    ImageTooSmall {
+        width: usize,
+        height: usize,
+        binning: u32,
+    },
+    #[error("image {width} x {height} is too large (at most 8192 x 8192)")]
+    ImageTooLarge { width: usize, height: usize },
+    #[error("calibration {what} has {actual} values, the image needs {expected}")]
+    CalibrationSize {
+        what: &'static str,
+        expected: usize,
+        actual: usize,
+    },
+    #[error("bad pixel ({x}, {y}) is outside the {width} x {height} image")]
+    BadPixelOutside {
+        x: usize,
+        y: usize,
+        width: usize,
+        height: usize,
+    },
+    #[error("TOML: {0}")]
+    Toml(String),
+}
+
+fn check(
+    field: &'static str,
+    value: f64,
+    ok: bool,
+    range: &'static str,
+) -> Result<(), ConfigError> {
+    if ok && value.is_finite() {
+        Ok(())
+    } else {
+        Err(ConfigError::OutOfRange {
+            field,
+            value,
+            range,
+        })
+    }
+}
+
+impl ClambConfig {
+    /// The flight preset: full AFC frames binned by 2 (510 x 510), as the paper's 3 MB flight build.
+    pub fn flight() -> Self {
+        Self {
+            binning: 2,
+            ..Self::default()
+        }
+    }
+
+    /// A named preset: `default` or `flight`.
+    pub fn preset(name: &str) -> Option<Self> {
+        match name {
+            "default" => Some(Self::default()),
+            "flight" => Some(Self::flight()),
+            _ => None,
+        }
+    }
+
+    /// Parses TOML (missing keys take their defaults) and validates.
+    pub fn from_toml_str(text: &str) -> Result<Self, ConfigError> {
+        let config: Self = toml::from_str(text).map_err(|e| ConfigError::Toml(e.to_string()))?;
+        config.validate()?;
+        Ok(config)
+    }
+
+    /// The configuration as TOML.
+    pub fn to_toml_string(&self) -> String {
+        // Serialising a plain struct of numbers, enums and options cannot fail.
+        toml::to_string(self).expect("ClambConfig serialises to TOML")
+    }
+
+    /// The size of the body named by `target`.
+    pub fn body(&self) -> BodyConfig {
+        match self.target {
+            Target::Didymos => self.didymos,
+            Target::Dimorphos => self.dimorphos,
+        }
+    }
+
+    /// Checks every field; the first violation is returned.
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        let t = self.bright_threshold;
+        check(
+            "bright_threshold",
+            t,
+            (0.0..255.0).contains(&t),
+            "0 <= t < 255",
+        )?;
+        let m = self.min_lit_pixels as f64;
+        check("min_lit_pixels", m, m >= 1.0, ">= 1")?;
+        let s = self.max_saturated_fraction;
+        check(
+            "max_saturated_fraction",
+            s,
+            s > 0.0 && s <= 1.0,
+            "0 < f <= 1",
+        )?;
+        let (lo, hi) = (self.radius_factor_min, self.radius_factor_max);
+        check(
+            "radius_factor_min",
+            lo,
+            lo > 0.1 && lo <= 1.0,
+            "0.1 < f <= 1",
+        )?;
+        check(
+            "radius_factor_max",
+            hi,
+            (1.0..=3.0).contains(&hi),
+            "1 <= f <= 3",
+        )?;
+        if lo >= hi {
+            return Err(ConfigError::RadiusFactorOrder { min: lo, max: hi });
+        }
+        let n = self.radius_count as f64;
+        check("radius_count", n, (3.0..=64.0).contains(&n), "3 ..= 64")?;
+        let b = self.binning as f64;
+        check("binning", b, (1.0..=8.0).contains(&b), "1 ..= 8")?;
+        let p = self.min_peak_correlation;
+        check(
+            "min_peak_correlation",
+            p,
+            (0.0..1.0).contains(&p),
+            "0 <= p < 1",
+        )?;
+        let f = self.scan_fft_size as f64;
+        check(
+            "scan_fft_size",
+            f,
+            self.scan_fft_size.is_power_of_two() && (64.0..=1024.0).contains(&f),
+            "power of two, 64 ..= 1024",
+        )?;
+        let w = self.limb_min_incidence;
+        check("limb_min_incidence", w, w > 0.0 && w < 1.0, "0 < w < 1")?;
+        let fov = self.camera.fov_deg;
+        check(
+            "camera.fov_deg",
+            fov,
+            fov > 0.01 && fov < 170.0,
+            "0.01 < fov < 170",
+        )?;
+        if let Some(fl) = self.camera.focal_length_px {
+            check("camera.focal_length_px", fl, fl > 0.0, "> 0")?;
+        }
+        if let Some([x, y]) = self.camera.principal_point {
+            check("camera.principal_point[0]", x, true, "finite")?;
+            check("camera.principal_point[1]", y, true, "finite")?;
+        }
+        let d = self.camera.distortion;
+        for (name, v) in [
+            ("camera.distortion.k1", d.k1),
+            ("camera.distortion.k2", d.k2),
+            ("camera.distortion.k3", d.k3),
+            ("camera.distortion.p1", d.p1),
+            ("camera.distortion.p2", d.p2),
+        ] {
+            check(name, v, v.abs() < 1e6, "|c| < 1e6")?;
+        }
+        for (mean, eq, names) in [
+            (
+                self.didymos.mean_diameter_m,
+                self.didymos.equatorial_diameter_m,
+                ("didymos.mean_diameter_m", "didymos.equatorial_diameter_m"),
+            ),
+            (
+                self.dimorphos.mean_diameter_m,
+                self.dimorphos.equatorial_diameter_m,
+                (
+                    "dimorphos.mean_diameter_m",
+                    "dimorphos.equatorial_diameter_m",
+                ),
+            ),
+        ] {
+            check(names.0, mean, mean > 0.0, "> 0")?;
+            check(
+                names.1,
+                eq,
+                eq >= mean && eq <= 2.0 * mean,
+                "mean ..= 2 * mean",
+            )?;
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_match_the_paper_geometry() {
+        let c = ClambConfig::default();
+        c.validate().unwrap();
+        let f = c.camera.focal_length(1020);
+        assert!((f - 510.0 / 2.75f64.to_radians().tan()).abs() < 1e-9);
+        assert!((f - 10_617.0).abs() < 1.0, "f = {f}");
+        assert_eq!(c.camera.principal(1020, 1020), (509.5, 509.5));
+        assert_eq!(ClambConfig::flight().binning, 2);
+    }
+
+    #[test]
+    fn toml_round_trip_and_partial_files() {
+        let c = ClambConfig::flight();
+        let back = ClambConfig::from_toml_str(&c.to_toml_string()).unwrap();
+        assert_eq!(back, c);
+        let partial = ClambConfig::from_toml_str("mode = \"paper\"\nradius_count = 5\n").unwrap();
+        assert_eq!(partial.mode, ClambMode::Paper);
+        assert_eq!(partial.radius_count, 5);
+        assert_eq!(partial.binning, 1);
+        assert!(matches!(
+            ClambConfig::from_toml_str("radius_cont = 5"),
+            Err(ConfigError::Toml(_))
+        ));
+    }
+
+    #[test]
+    fn validate_names_the_bad_field() {
+        let mut c = ClambConfig {
+            radius_count: 2,
+            ..ClambConfig::default()
+        };
+        assert!(matches!(
+            c.validate(),
+            Err(ConfigError::OutOfRange {
+                field: "radius_count",
+                ..
+            })
+        ));
+        c.radius_count = 9;
+        c.radius_factor_min = 1.0;
+        c.radius_factor_max = 1.0;
+        assert!(matches!(
+            c.validate(),
+            Err(ConfigError::RadiusFactorOrder { .. })
+        ));
+        c.radius_factor_min = 0.75;
+        c.camera.fov_deg = f64::NAN;
+        assert!(matches!(
+            c.validate(),
+            Err(ConfigError::OutOfRange {
+                field: "camera.fov_deg",
+                ..
+            })
+        ));
+    }
+}
