@@ -8,6 +8,7 @@
 //! Work buffers and FFT plans are made once per geometry; processing a frame allocates nothing.
 
 pub mod cancel;
+pub mod cob;
 pub mod geometry;
 pub mod image;
 
