@@ -11,6 +11,7 @@ pub mod cancel;
 pub mod cob;
 pub mod geometry;
 pub mod image;
+pub mod klt;
 
 pub use cancel::CancelToken;
 pub use geometry::Vec3;

@@ -1,0 +1,861 @@
+//! Kanade-Lucas-Tomasi feature tracking between a reference image and the current one (paper,
+//! section 2: the IP-SW's third technique), reported as TM 220,3.
+//!
+//! - Corner selection: Shi and Tomasi (1994), "Good features to track": the smaller eigenvalue of
+//!   the gradient structure tensor (Sobel gradients summed over `block_size`^2), a `quality_level`
+//!   fraction of the strongest response, 3 x 3 non-maximum suppression, then the strongest corners
+//!   kept at least `min_distance` apart.
+//! - Tracking: Bouguet (2000), "Pyramidal implementation of the Lucas Kanade feature tracker":
+//!   image pyramids built with the 5-tap binomial kernel, on every level from the top an iterative
+//!   Lucas-Kanade solve over a `window`^2 patch with the template's Scharr gradients and bilinear
+//!   interpolation, the displacement doubled from level to level.
+//! - Outliers: every feature is tracked back from the current image to the reference; features
+//!   that do not come back within `fb_threshold` pixels are dropped (Kalal et al. 2010).
+//! - Quality per feature: the normalised cross-correlation of the reference and tracked windows.
+//!
+//! Pixel-centre convention: the centre of pixel (0, 0) is (0.0, 0.0); a pyramid level halves
+//! coordinates exactly (pixel i of level l+1 sits on pixel 2i of level l). All work is in f32 on
+//! values scaled to an 8-bit range, so thresholds mean the same for 8-bit and 16-bit images. The
+//! tracker owns its pyramids and scratch, made once per geometry; a frame pair allocates nothing.
+
+use std::time::{Duration, Instant};
+
+use serde::{Deserialize, Serialize};
+use thiserror::Error;
+
+use crate::{CancelToken, GrayImage};
+
+/// Tunables of the tracker (TOML friendly). Defaults follow OpenCV's `goodFeaturesToTrack` and
+/// `calcOpticalFlowPyrLK` usage in the reference setup (algorithm notes, section 5).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct KltConfig {
+    /// Corners asked for, 1 to 4096 (default 300).
+    pub max_features: u16,
+    /// Corners weaker than this fraction of the strongest are ignored (default 0.01).
+    pub quality_level: f32,
+    /// Minimum distance between selected corners in pixels (default 10).
+    pub min_distance: f32,
+    /// Side of the structure-tensor window, odd, 3 to 15 (default 3).
+    pub block_size: u8,
+    /// Side of the Lucas-Kanade window, odd, 5 to 63 (default 21).
+    pub window: u8,
+    /// Pyramid levels above the full image, 0 to 6 (default 3).
+    pub levels: u8,
+    /// Iterations per level, at least 1 (default 30).
+    pub max_iterations: u16,
+    /// An iteration whose update is shorter than this (px) ends the level (default 0.01).
+    pub epsilon: f32,
+    /// Smallest eigenvalue of the window's gradient matrix over its area, in (full scale / px)^2
+    /// (OpenCV's `minEigThreshold`, default 1e-4); flatter windows are lost.
+    pub min_eigen: f32,
+    /// Largest forward-backward error (px) a kept feature may have (default 0.5).
+    pub fb_threshold: f32,
+    /// Tracked features needed for `VALID` (default 8).
+    pub min_tracked: u16,
+}
+
+impl Default for KltConfig {
+    fn default() -> Self {
+        Self {
+            max_features: 300,
+            quality_level: 0.01,
+            min_distance: 10.0,
+            block_size: 3,
+            window: 21,
+            levels: 3,
+            max_iterations: 30,
+            epsilon: 0.01,
+            min_eigen: 1e-4,
+            fb_threshold: 0.5,
+            min_tracked: 8,
+        }
+    }
+}
+
+/// Validity flags of a KLT report (TM 220,3 `validity flags`, u16).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+pub struct KltFlags(pub u16);
+
+impl KltFlags {
+    /// At least `min_tracked` features were tracked.
+    pub const VALID: Self = Self(1 << 0);
+    /// The reference image has no corner at all (flat image).
+    pub const NO_FEATURES: Self = Self(1 << 1);
+    /// Fewer corners than `max_features` were found in the reference image.
+    pub const FEWER_FEATURES: Self = Self(1 << 2);
+    /// Some corners could not be tracked (flat window, left the image, no convergence).
+    pub const FEATURES_LOST: Self = Self(1 << 3);
+    /// Some tracks failed the forward-backward check and were dropped.
+    pub const FB_REJECTED: Self = Self(1 << 4);
+
+    pub const fn bits(self) -> u16 {
+        self.0
+    }
+
+    pub const fn contains(self, other: Self) -> bool {
+        self.0 & other.0 == other.0
+    }
+
+    fn insert(&mut self, other: Self) {
+        self.0 |= other.0;
+    }
+}
+
+impl std::ops::BitOr for KltFlags {
+    type Output = Self;
+    fn bitor(self, other: Self) -> Self {
+        Self(self.0 | other.0)
+    }
+}
+
+/// One tracked feature: TM 220,3's `(x_ref, y_ref, x, y, quality)` plus its forward-backward error.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct TrackedFeature {
+    pub x_ref: f32,
+    pub y_ref: f32,
+    pub x: f32,
+    pub y: f32,
+    /// Normalised cross-correlation of the reference and tracked windows (1 = identical).
+    pub quality: f32,
+    /// Distance (px) between the reference position and the back-tracked one.
+    pub fb_error: f32,
+}
+
+/// Result of one frame pair, as TM 220,3 without the image IDs. Borrows the tracker's buffers.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct KltReport<'a> {
+    pub flags: KltFlags,
+    pub features: &'a [TrackedFeature],
+    /// Corners selected in the reference image.
+    pub detected: u16,
+    /// Corners dropped by the tracker itself.
+    pub lost: u16,
+    /// Tracks dropped by the forward-backward check.
+    pub fb_rejected: u16,
+    pub elapsed: Duration,
+}
+
+#[derive(Debug, Error, PartialEq, Eq)]
+pub enum KltError {
+    #[error("invalid configuration: {0}")]
+    InvalidConfig(&'static str),
+    #[error("image of {width} x {height} is too small for the tracker")]
+    ImageTooSmall { width: usize, height: usize },
+    #[error("tracker made for {expected_width} x {expected_height}, image is {width} x {height}")]
+    GeometryMismatch {
+        expected_width: usize,
+        expected_height: usize,
+        width: usize,
+        height: usize,
+    },
+    #[error(
+        "reference image is {reference_width} x {reference_height}, current image is \
+         {current_width} x {current_height}"
+    )]
+    SizeMismatch {
+        reference_width: usize,
+        reference_height: usize,
+        current_width: usize,
+        current_height: usize,
+    },
+    #[error("cancelled")]
+    Cancelled,
+}
+
+/// Image pyramid in f32; level 0 is the full image.
+#[derive(Debug)]
+struct Pyramid {
+    levels: Vec<Vec<f32>>,
+}
+
+/// Level sizes of a pyramid over `width` x `height`.
+fn level_sizes(width: usize, height: usize, levels: usize) -> Vec<(usize, usize)> {
+    let mut sizes = vec![(width, height)];
+    for _ in 0..levels {
+        let &(w, h) = sizes.last().unwrap_or(&(width, height));
+        sizes.push((w.div_ceil(2), h.div_ceil(2)));
+    }
+    sizes
+}
+
+const NO_FEATURE: u32 = u32::MAX;
+/// Corners a grid cell of side `min_distance` can hold while pairwise `min_distance` apart.
+const GRID_SLOTS: usize = 4;
+
+/// KLT tracker, made once per image geometry; owns pyramids and scratch.
+#[derive(Debug)]
+pub struct KltTracker {
+    config: KltConfig,
+    width: usize,
+    height: usize,
+    sizes: Vec<(usize, usize)>,
+    reference: Pyramid,
+    current: Pyramid,
+    /// Horizontal pass of the pyramid filter.
+    filter_scratch: Vec<f32>,
+    /// Shi-Tomasi response of the reference image.
+    response: Vec<f32>,
+    /// Gradient products of one row, then their horizontal box sums for `block_size` rows.
+    row_products: [Vec<f32>; 3],
+    box_rows: Vec<[Vec<f32>; 3]>,
+    /// Block sums of the three products for one row.
+    vertical: [Vec<f32>; 3],
+    candidates: Vec<u32>,
+    grid: Vec<u32>,
+    grid_w: usize,
+    corners: Vec<(f32, f32)>,
+    features: Vec<TrackedFeature>,
+    patch: LkScratch,
+}
+
+/// Patches of one Lucas-Kanade solve.
+#[derive(Debug)]
+struct LkScratch {
+    extended: Vec<f32>,
+    template: Vec<f32>,
+    grad_x: Vec<f32>,
+    grad_y: Vec<f32>,
+    warped: Vec<f32>,
+}
+
+impl KltTracker {
+    /// Makes a tracker for `width` x `height` images.
+    pub fn new(width: usize, height: usize, config: KltConfig) -> Result<Self, KltError> {
+        validate(&config)?;
+        let margin = feature_margin(&config);
+        if width < 2 * margin + 1 || height < 2 * margin + 1 {
+            return Err(KltError::ImageTooSmall { width, height });
+        }
+        // Levels whose image still holds a window.
+        let window = config.window as usize;
+        let mut levels = 0;
+        while levels < config.levels as usize
+            && (width >> (levels + 1)) >= window
+            && (height >> (levels + 1)) >= window
+        {
+            levels += 1;
+        }
+        let sizes = level_sizes(width, height, levels);
+        let pyramid = || Pyramid {
+            levels: sizes.iter().map(|&(w, h)| vec![0.0; w * h]).collect(),
+        };
+        let block = config.block_size as usize;
+        let spacing = config.min_distance.max(1.0);
+        let grid_w = (width as f32 / spacing).ceil() as usize + 1;
+        let grid_h = (height as f32 / spacing).ceil() as usize + 1;
+        let n = window * window;
+        let extended = (window + 2) * (window + 2);
+        Ok(Self {
+            width,
+            height,
+            reference: pyramid(),
+            current: pyramid(),
+            filter_scratch: vec![0.0; width * height.div_ceil(2)],
+            response: vec![0.0; width * height],
+            row_products: std::array::from_fn(|_| vec![0.0; width]),
+            box_rows: (0..block)
+                .map(|_| std::array::from_fn(|_| vec![0.0; width]))
+                .collect(),
+            vertical: std::array::from_fn(|_| vec![0.0; width]),
+            candidates: Vec::with_capacity(width.div_ceil(2) * height.div_ceil(2)),
+            grid: vec![NO_FEATURE; grid_w * grid_h * GRID_SLOTS],
+            grid_w,
+            corners: Vec::with_capacity(config.max_features as usize),
+            features: Vec::with_capacity(config.max_features as usize),
+            patch: LkScratch {
+                extended: vec![0.0; extended],
+                template: vec![0.0; n],
+                grad_x: vec![0.0; n],
+                grad_y: vec![0.0; n],
+                warped: vec![0.0; n],
+            },
+            sizes,
+            config,
+        })
+    }
+
+    pub fn config(&self) -> &KltConfig {
+        &self.config
+    }
+
+    /// Pyramid levels in use above the full image (the configured count, capped by image size).
+    pub fn levels(&self) -> usize {
+        self.sizes.len() - 1
+    }
+
+    /// Selects corners in `reference` and tracks them into `current`.
+    pub fn process(
+        &mut self,
+        reference: &GrayImage,
+        current: &GrayImage,
+        cancel: &CancelToken,
+    ) -> Result<KltReport<'_>, KltError> {
+        let start = Instant::now();
+        if reference.width() != current.width() || reference.height() != current.height() {
+            return Err(KltError::SizeMismatch {
+                reference_width: reference.width(),
+                reference_height: reference.height(),
+                current_width: current.width(),
+                current_height: current.height(),
+            });
+        }
+        if reference.width() != self.width || reference.height() != self.height {
+            return Err(KltError::GeometryMismatch {
+                expected_width: self.width,
+                expected_height: self.height,
+                width: reference.width(),
+                height: reference.height(),
+            });
+        }
+        build_pyramid(
+            &mut self.reference,
+            &self.sizes,
+            reference,
+            &mut self.filter_scratch,
+        );
+        build_pyramid(
+            &mut self.current,
+            &self.sizes,
+            current,
+            &mut self.filter_scratch,
+        );
+        check(cancel)?;
+        self.shi_tomasi_response();
+        check(cancel)?;
+        self.select_corners();
+        check(cancel)?;
+
+        let detected = self.corners.len() as u16;
+        let mut flags = KltFlags::default();
+        if detected == 0 {
+            flags.insert(KltFlags::NO_FEATURES);
+        }
+        if detected < self.config.max_features {
+            flags.insert(KltFlags::FEWER_FEATURES);
+        }
+        let (mut lost, mut fb_rejected) = (0u16, 0u16);
+        self.features.clear();
+        for k in 0..self.corners.len() {
+            if k % 64 == 63 {
+                check(cancel)?;
+            }
+            let (x_ref, y_ref) = self.corners[k];
+            let Some((x, y, quality)) = self.track(Direction::Forward, x_ref, y_ref) else {
+                lost += 1;
+                continue;
+            };
+            let Some((xb, yb, _)) = self.track(Direction::Backward, x, y) else {
+                lost += 1;
+                continue;
+            };
+            let fb_error = (xb - x_ref).hypot(yb - y_ref);
+            if fb_error.is_nan() || fb_error > self.config.fb_threshold {
+                fb_rejected += 1;
+                continue;
+            }
+            self.features.push(TrackedFeature {
+                x_ref,
+                y_ref,
+                x,
+                y,
+                quality,
+                fb_error,
+            });
+        }
+        if lost > 0 {
+            flags.insert(KltFlags::FEATURES_LOST);
+        }
+        if fb_rejected > 0 {
+            flags.insert(KltFlags::FB_REJECTED);
+        }
+        if self.features.len() >= self.config.min_tracked.max(1) as usize {
+            flags.insert(KltFlags::VALID);
+        }
+        Ok(KltReport {
+            flags,
+            features: &self.features,
+            detected,
+            lost,
+            fb_rejected,
+            elapsed: start.elapsed(),
+        })
+    }
+
+    /// Minimum eigenvalue of the block-summed Sobel structure tensor of reference level 0; zero
+    /// within `feature_margin` of the border.
+    fn shi_tomasi_response(&mut self) {
+        let (w, h) = (self.width, self.height);
+        let image = &self.reference.levels[0];
+        let block = self.config.block_size as usize;
+        let half = block / 2;
+        self.response.fill(0.0);
+        // Products exist on columns 1..w-1; box sums on columns 1+half..w-1-half.
+        let n = w - 2;
+        let m = n - 2 * half;
+        for y in 1..h - 1 {
+            let r0 = &image[(y - 1) * w..y * w];
+            let r1 = &image[y * w..(y + 1) * w];
+            let r2 = &image[(y + 1) * w..(y + 2) * w];
+            let [pxx, pxy, pyy] = &mut self.row_products;
+            let (pxx, pxy, pyy) = (&mut pxx[..n], &mut pxy[..n], &mut pyy[..n]);
+            let (a0, b0, c0) = (&r0[..n], &r0[1..n + 1], &r0[2..n + 2]);
+            let (a1, c1) = (&r1[..n], &r1[2..n + 2]);
+            let (a2, b2, c2) = (&r2[..n], &r2[1..n + 1], &r2[2..n + 2]);
+            for i in 0..n {
+                let gx = (c0[i] - a0[i]) + 2.0 * (c1[i] - a1[i]) + (c2[i] - a2[i]);
+                let gy = (a2[i] + 2.0 * b2[i] + c2[i]) - (a0[i] + 2.0 * b0[i] + c0[i]);
+                pxx[i] = gx * gx;
+                pxy[i] = gx * gy;
+                pyy[i] = gy * gy;
+            }
+            let slot = &mut self.box_rows[y % block];
+            for (sum, products) in slot.iter_mut().zip([&*pxx, &*pxy, &*pyy]) {
+                let sum = &mut sum[..m];
+                sum.copy_from_slice(&products[..m]);
+                for k in 1..block {
+                    let shifted = &products[k..k + m];
+                    for i in 0..m {
+                        sum[i] += shifted[i];
+                    }
+                }
+            }
+            // Rows 1..=y have products; the block centred on `centre` is complete.
+            if y < block {
+                continue;
+            }
+            let centre = y - half;
+            for c in 0..3 {
+                let v = &mut self.vertical[c][..m];
+                v.copy_from_slice(&self.box_rows[0][c][..m]);
+                for k in 1..block {
+                    let row = &self.box_rows[k][c][..m];
+                    for i in 0..m {
+                        v[i] += row[i];
+                    }
+                }
+            }
+            let out = &mut self.response[centre * w + 1 + half..centre * w + 1 + half + m];
+            let [vxx, vxy, vyy] = &self.vertical;
+            let (vxx, vxy, vyy) = (&vxx[..m], &vxy[..m], &vyy[..m]);
+            for i in 0..m {
+                let (a, b, c) = (vxx[i], vxy[i], vyy[i]);
+                let d = a - c;
+                out[i] = 0.5 * ((a + c) - (d * d + 4.0 * b * b).sqrt());
+            }
+        }
+    }
+
+    /// Strongest local maxima of the response above `quality_level` x the maximum, kept at least
+    /// `min_distance` apart, into `corners`.
+    fn select_corners(&mut self) {
+        let (w, h) = (self.width, self.height);
+        let margin = feature_margin(&self.config);
+        self.corners.clear();
+        self.candidates.clear();
+        let max = self.response.iter().fold(0f32, |m, &v| m.max(v));
+        if max.is_nan() || max <= 0.0 {
+            return;
+        }
+        let threshold = (self.config.quality_level * max).max(f32::MIN_POSITIVE);
+        let r = &self.response;
+        for y in margin..h - margin {
+            for x in margin..w - margin {
+                let i = y * w + x;
+                let v = r[i];
+                if v < threshold {
+                    continue;
+                }
+                // Strictly above the neighbours before it in raster order, not below the ones
+                // after it: exactly one pixel of a plateau survives.
+                let before = v > r[i - w - 1] && v > r[i - w] && v > r[i - w + 1] && v > r[i - 1];
+                let after =
+                    v >= r[i + 1] && v >= r[i + w - 1] && v >= r[i + w] && v >= r[i + w + 1];
+                if before && after {
+                    self.candidates.push(i as u32);
+                }
+            }
+        }
+        let max_features = self.config.max_features as usize;
+        let min_distance = self.config.min_distance;
+        let spacing = min_distance.max(1.0);
+        self.grid.fill(NO_FEATURE);
+        let order = |a: &u32, b: &u32| r[*b as usize].total_cmp(&r[*a as usize]).then(a.cmp(b));
+        let mut start = 0;
+        while start < self.candidates.len() && self.corners.len() < max_features {
+            let rest = &mut self.candidates[start..];
+            let chunk = (4 * max_features).min(rest.len());
+            if chunk < rest.len() {
+                rest.select_nth_unstable_by(chunk - 1, order);
+            }
+            rest[..chunk].sort_unstable_by(order);
+            for &index in &rest[..chunk] {
+                let (x, y) = ((index as usize % w) as f32, (index as usize / w) as f32);
+                let (cx, cy) = ((x / spacing) as usize, (y / spacing) as usize);
+                if min_distance > 0.0
+                    && !grid_accepts(
+                        &self.grid,
+                        self.grid_w,
+                        &self.corners,
+                        cx,
+                        cy,
+                        x,
+                        y,
+                        min_distance,
+                    )
+                {
+                    continue;
+                }
+                let slots = &mut self.grid[(cy * self.grid_w + cx) * GRID_SLOTS..][..GRID_SLOTS];
+                let Some(slot) = slots.iter_mut().find(|s| **s == NO_FEATURE) else {
+                    continue;
+                };
+                *slot = self.corners.len() as u32;
+                self.corners.push((x, y));
+                if self.corners.len() == max_features {
+                    break;
+                }
+            }
+            start += chunk;
+        }
+    }
+
+    /// Tracks the point (x, y) from one image of the pair into the other; returns the tracked
+    /// position and the window correlation, or None when the track is lost.
+    fn track(&mut self, direction: Direction, x: f32, y: f32) -> Option<(f32, f32, f32)> {
+        let (from, to) = match direction {
+            Direction::Forward => (&self.reference, &self.current),
+            Direction::Backward => (&self.current, &self.reference),
+        };
+        let win = self.config.window as usize;
+        let half = (win / 2) as f32;
+        let area = (win * win) as f32;
+        // `min_eigen` is in (full scale / px)^2 and the pixels are on an 8-bit scale.
+        let min_eigen = self.config.min_eigen * 255.0 * 255.0;
+        let eps2 = self.config.epsilon * self.config.epsilon;
+        let scratch = &mut self.patch;
+        let (mut gx, mut gy) = (0f32, 0f32);
+        for level in (0..self.sizes.len()).rev() {
+            let (lw, lh) = self.sizes[level];
+            let scale = 1.0 / (1u32 << level) as f32;
+            let (px, py) = (x * scale, y * scale);
+            sample_patch(
+                &from.levels[level],
+                lw,
+                lh,
+                px - half - 1.0,
+                py - half - 1.0,
+                win + 2,
+                &mut scratch.extended,
+            );
+            let (a, b, c) = scharr_template(scratch, win);
+            let d = a - c;
+            let eigen = 0.5 * ((a + c) - (d * d + 4.0 * b * b).sqrt()) / area;
+            let det = a * c - b * b;
+            if !(eigen >= min_eigen && det > 0.0) {
+                return None;
+            }
+            let (mut vx, mut vy) = (0f32, 0f32);
+            for _ in 0..self.config.max_iterations {
+                let (qx, qy) = (px + gx + vx, py + gy + vy);
+                let inside = qx >= -half
+                    && qy >= -half
+                    && qx <= lw as f32 - 1.0 + half
+                    && qy <= lh as f32 - 1.0 + half;
+                if !inside {
+                    return None;
+                }
+                sample_patch(
+                    &to.levels[level],
+                    lw,
+                    lh,
+                    qx - half,
+                    qy - half,
+                    win,
+                    &mut scratch.warped,
+                );
+                let (mut bx, mut by) = (0f32, 0f32);
+                for i in 0..win * win {
+                    let e = scratch.template[i] - scratch.warped[i];
+                    bx += e * scratch.grad_x[i];
+                    by += e * scratch.grad_y[i];
+                }
+                let ex = (c * bx - b * by) / det;
+                let ey = (a * by - b * bx) / det;
+                if !(ex.is_finite() && ey.is_finite()) {
+                    return None;
+                }
+                vx += ex;
+                vy += ey;
+                if ex * ex + ey * ey < eps2 {
+                    break;
+                }
+            }
+            if level > 0 {
+                gx = 2.0 * (gx + vx);
+                gy = 2.0 * (gy + vy);
+            } else {
+                gx += vx;
+                gy += vy;
+            }
+        }
+        let (tx, ty) = (x + gx, y + gy);
+        let inside = tx >= 0.0
+            && ty >= 0.0
+            && tx <= (self.width - 1) as f32
+            && ty <= (self.height - 1) as f32;
+        if !inside {
+            return None;
+        }
+        let (w0, h0) = self.sizes[0];
+        sample_patch(
+            &to.levels[0],
+            w0,
+            h0,
+            tx - half,
+            ty - half,
+            win,
+            &mut scratch.warped,
+        );
+        Some((tx, ty, correlation(&scratch.template, &scratch.warped)))
+    }
+}
+
+#[derive(Debug, Clone, Copy)]
+enum Direction {
+    Forward,
+    Backward,
+}
+
+/// Whether a corner at (x, y) in grid cell (cx, cy) is at least `min_distance` from every corner
+/// already kept.
+#[allow(clippy::too_many_arguments)]
+fn grid_accepts(
+    grid: &[u32],
+    grid_w: usize,
+    corners: &[(f32, f32)],
+    cx: usize,
+    cy: usize,
+    x: f32,
+    y: f32,
+    min_distance: f32,
+) -> bool {
+    let grid_h = grid.len() / GRID_SLOTS / grid_w;
+    let d2 = min_distance * min_distance;
+    for gy in cy.saturating_sub(1)..(cy + 2).min(grid_h) {
+        for gx in cx.saturating_sub(1)..(cx + 2).min(grid_w) {
+            for &k in &grid[(gy * grid_w + gx) * GRID_SLOTS..][..GRID_SLOTS] {
+                if k == NO_FEATURE {
+                    break;
+                }
+                let (fx, fy) = corners[k as usize];
+                if (fx - x) * (fx - x) + (fy - y) * (fy - y) < d2 {
+                    return false;
+                }
+            }
+        }
+    }
+    true
+}
+
+/// Template, Scharr gradients and gradient-matrix entries (sum gx^2, gx gy, gy^2) from the
+/// extended patch.
+fn scharr_template(scratch: &mut LkScratch, win: usize) -> (f32, f32, f32) {
+    let stride = win + 2;
+    let e = &scratch.extended;
+    let (mut a, mut b, mut c) = (0f32, 0f32, 0f32);
+    for j in 0..win {
+        let r0 = &e[j * stride..(j + 1) * stride];
+        let r1 = &e[(j + 1) * stride..(j + 2) * stride];
+        let r2 = &e[(j + 2) * stride..(j + 3) * stride];
+        let t = &mut scratch.template[j * win..(j + 1) * win];
+        let ix = &mut scratch.grad_x[j * win..(j + 1) * win];
+        let iy = &mut scratch.grad_y[j * win..(j + 1) * win];
+        for i in 0..win {
+            let gx = (3.0 * (r0[i + 2] - r0[i])
+                + 10.0 * (r1[i + 2] - r1[i])
+                + 3.0 * (r2[i + 2] - r2[i]))
+                / 32.0;
+            let gy = (3.0 * (r2[i] - r0[i])
+                + 10.0 * (r2[i + 1] - r0[i + 1])
+                + 3.0 * (r2[i + 2] - r0[i + 2]))
+                / 32.0;
+            t[i] = r1[i + 1];
+            ix[i] = gx;
+            iy[i] = gy;
+            a += gx * gx;
+            b += gx * gy;
+            c += gy * gy;
+        }
+    }
+    (a, b, c)
+}
+
+/// Bilinear samples of `image` (lw x lh) at (x0 + i, y0 + j), i, j < n, into `out` (n x n). All
+/// samples share one sub-pixel fraction; outside the image the border pixels are repeated.
+fn sample_patch(image: &[f32], lw: usize, lh: usize, x0: f32, y0: f32, n: usize, out: &mut [f32]) {
+    let (fx0, fy0) = (x0.floor(), y0.floor());
+    let (fx, fy) = (x0 - fx0, y0 - fy0);
+    let (w00, w01, w10, w11) = (
+        (1.0 - fx) * (1.0 - fy),
+        fx * (1.0 - fy),
+        (1.0 - fx) * fy,
+        fx * fy,
+    );
+    let (ix, iy) = (fx0 as isize, fy0 as isize);
+    let out = &mut out[..n * n];
+    if ix >= 0 && iy >= 0 && (ix as usize) + n < lw && (iy as usize) + n < lh {
+        let (ix, iy) = (ix as usize, iy as usize);
+        for j in 0..n {
+            let r0 = &image[(iy + j) * lw + ix..][..n + 1];
+            let r1 = &image[(iy + j + 1) * lw + ix..][..n + 1];
+            let o = &mut out[j * n..(j + 1) * n];
+            for i in 0..n {
+                o[i] = w00 * r0[i] + w01 * r0[i + 1] + w10 * r1[i] + w11 * r1[i + 1];
+            }
+        }
+    } else {
+        let at = |x: isize, y: isize| {
+            let x = x.clamp(0, lw as isize - 1) as usize;
+            let y = y.clamp(0, lh as isize - 1) as usize;
+            image[y * lw + x]
+        };
+        for j in 0..n {
+            let y = iy.saturating_add(j as isize);
+            for i in 0..n {
+                let x = ix.saturating_add(i as isize);
+                out[j * n + i] = w00 * at(x, y)
+                    + w01 * at(x.saturating_add(1), y)
+                    + w10 * at(x, y.saturating_add(1))
+                    + w11 * at(x.saturating_add(1), y.saturating_add(1));
+            }
+        }
+    }
+}
+
+/// Zero-mean normalised cross-correlation of two patches (0 when either is flat).
+fn correlation(a: &[f32], b: &[f32]) -> f32 {
+    let n = a.len() as f32;
+    let (ma, mb) = (a.iter().sum::<f32>() / n, b.iter().sum::<f32>() / n);
+    let (mut ab, mut aa, mut bb) = (0f32, 0f32, 0f32);
+    for (&x, &y) in a.iter().zip(b) {
+        let (x, y) = (x - ma, y - mb);
+        ab += x * y;
+        aa += x * x;
+        bb += y * y;
+    }
+    let d = (aa * bb).sqrt();
+    if d > 0.0 { ab / d } else { 0.0 }
+}
+
+/// Level 0 scaled to an 8-bit range, then each level from the one below with the 5-tap binomial
+/// kernel (1 4 6 4 1) / 16 in both directions, border pixels repeated, even pixels kept.
+fn build_pyramid(
+    pyramid: &mut Pyramid,
+    sizes: &[(usize, usize)],
+    image: &GrayImage,
+    scratch: &mut [f32],
+) {
+    let scale = 255.0 / image.bit_depth().max_value() as f32;
+    for (out, &v) in pyramid.levels[0].iter_mut().zip(image.pixels()) {
+        *out = v as f32 * scale;
+    }
+    for level in 1..sizes.len() {
+        let (w, h) = sizes[level - 1];
+        let (w2, h2) = sizes[level];
+        let (lower, upper) = pyramid.levels.split_at_mut(level);
+        pyr_down(&lower[level - 1], w, h, &mut upper[0], w2, h2, scratch);
+    }
+}
+
+fn pyr_down(
+    src: &[f32],
+    w: usize,
+    h: usize,
+    dst: &mut [f32],
+    w2: usize,
+    h2: usize,
+    tmp: &mut [f32],
+) {
+    // Vertical pass on full rows (contiguous), then the horizontal pass on half as many rows.
+    for j in 0..h2 {
+        let row = |k: isize| {
+            let y = (2 * j as isize + k).clamp(0, h as isize - 1) as usize;
+            &src[y * w..(y + 1) * w]
+        };
+        let (a, b, c, d, e) = (row(-2), row(-1), row(0), row(1), row(2));
+        let out = &mut tmp[j * w..(j + 1) * w];
+        for i in 0..w {
+            out[i] = a[i] + 4.0 * (b[i] + d[i]) + 6.0 * c[i] + e[i];
+        }
+    }
+    for j in 0..h2 {
+        let row = &tmp[j * w..(j + 1) * w];
+        let out = &mut dst[j * w2..(j + 1) * w2];
+        let at = |x: isize| row[x.clamp(0, w as isize - 1) as usize];
+        for (i, o) in out.iter_mut().enumerate() {
+            let x = 2 * i as isize;
+            let interior = x >= 2 && (x as usize) + 2 < w;
+            let sum = if interior {
+                let k = x as usize;
+                row[k - 2] + 4.0 * (row[k - 1] + row[k + 1]) + 6.0 * row[k] + row[k + 2]
+            } else {
+                at(x - 2) + 4.0 * (at(x - 1) + at(x + 1)) + 6.0 * at(x) + at(x + 2)
+            };
+            *o = sum / 256.0;
+        }
+    }
+}
+
+/// Distance from the border inside which no corner is taken (the structure-tensor block must fit
+/// with a neighbour to spare for non-maximum suppression).
+fn feature_margin(config: &KltConfig) -> usize {
+    config.block_size as usize / 2 + 2
+}
+
+fn validate(config: &KltConfig) -> Result<(), KltError> {
+    let odd_in = |v: u8, lo: u8, hi: u8| v % 2 == 1 && (lo..=hi).contains(&v);
+    if !(1..=4096).contains(&config.max_features) {
+        return Err(KltError::InvalidConfig("max_features must be 1 to 4096"));
+    }
+    if !(config.quality_level > 0.0 && config.quality_level <= 1.0) {
+        return Err(KltError::InvalidConfig("quality_level must be in (0, 1]"));
+    }
+    if !(config.min_distance >= 0.0 && config.min_distance <= 1000.0) {
+        return Err(KltError::InvalidConfig("min_distance must be 0 to 1000 px"));
+    }
+    if !odd_in(config.block_size, 3, 15) {
+        return Err(KltError::InvalidConfig("block_size must be odd, 3 to 15"));
+    }
+    if !odd_in(config.window, 5, 63) {
+        return Err(KltError::InvalidConfig("window must be odd, 5 to 63"));
+    }
+    if config.levels > 6 {
+        return Err(KltError::InvalidConfig("levels must be 0 to 6"));
+    }
+    if config.max_iterations == 0 {
+        return Err(KltError::InvalidConfig("max_iterations must be at least 1"));
+    }
+    if !(config.epsilon >= 0.0 && config.epsilon.is_finite()) {
+        return Err(KltError::InvalidConfig(
+            "epsilon must be finite and non-negative",
+        ));
+    }
+    if !(config.min_eigen > 0.0 && config.min_eigen.is_finite()) {
+        return Err(KltError::InvalidConfig(
+            "min_eigen must be finite and positive",
+        ));
+    }
+    if config.fb_threshold.is_nan() || config.fb_threshold <= 0.0 {
+        return Err(KltError::InvalidConfig("fb_threshold must be positive"));
+    }
+    Ok(())
+}
+
+fn check(cancel: &CancelToken) -> Result<(), KltError> {
+    if cancel.is_cancelled() {
+        Err(KltError::Cancelled)
+    } else {
+        Ok(())
+    }
+}
