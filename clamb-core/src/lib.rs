@@ -8,8 +8,10 @@
 //! Work buffers and FFT plans are made once per geometry; processing a frame allocates nothing.
 
 pub mod cancel;
+pub mod cob;
 pub mod geometry;
 pub mod image;
+pub mod klt;
 
 pub use cancel::CancelToken;
 pub use geometry::Vec3;
