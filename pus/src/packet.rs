@@ -9,7 +9,9 @@
 use crate::ids::MAX_PACKET_LEN;
 
 /// CRC-16/CCITT-FALSE (poly 0x1021, init 0xFFFF, no reflection, xorout 0); `crc` calls it IBM-3740.
-pub const CRC16: crc::Crc<u16> = crc::Crc::<u16>::new(&crc::CRC_16_IBM_3740);
+/// Slice-by-16 tables (8 KiB): a maximum-size packet is checked several times faster than bytewise.
+pub const CRC16: crc::Crc<u16, crc::Table<16>> =
+    crc::Crc::<u16, crc::Table<16>>::new(&crc::CRC_16_IBM_3740);
 
 /// Length of the CCSDS primary header.
 pub const PRIMARY_HEADER_LEN: usize = 6;
