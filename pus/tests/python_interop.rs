@@ -6,6 +6,7 @@
 //! missing the test fails when the `CI` environment variable is set, else it prints a loud note and
 //! passes (`pip install -r tests/python/requirements.txt` to run it locally).
 
+use std::io::Write;
 use std::path::PathBuf;
 use std::process::Command;
 
@@ -354,7 +355,9 @@ fn python_spacepackets_interop() {
         if std::env::var_os("CI").is_some() {
             panic!("Python interop cannot run under CI: {why}");
         }
-        eprintln!(
+        // Written straight to stderr: the test harness captures eprintln! of passing tests.
+        let _ = writeln!(
+            std::io::stderr(),
             "\n!!!!! NOTE: Python interop test SKIPPED: {why}\n!!!!! run `pip install -r tests/python/requirements.txt`\n"
         );
         return;
