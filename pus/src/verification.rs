@@ -4,6 +4,16 @@
 //! [`Started`] through its start call and is consumed by exactly one completion call. Success
 //! reports follow the TC's acknowledgement flags; failure reports are always produced.
 //! Progress reports (1,5/1,6) are not used by this IPU.
+//!
+//! A request cannot complete twice (the token is moved):
+//!
+//! ```compile_fail,E0382
+//! use pus::tc::{TcBuilder, Telecommand, parse_tc};
+//! let raw = TcBuilder::new(1, 2).build(&Telecommand::Ping).unwrap();
+//! let (accepted, _) = pus::verification::accept(&parse_tc(&raw).unwrap().header);
+//! let _ = accepted.complete();
+//! let _ = accepted.complete();
+//! ```
 
 use crate::ids::FailureCode;
 use crate::packet::{ByteSink, Reader, RequestId, ShortRead};
