@@ -496,8 +496,9 @@ fn parse_function(r: &mut Reader<'_>) -> Result<Telecommand, TcError> {
                 r.f32().map_err(short)?,
                 r.f32().map_err(short)?,
             ];
+            // All zeros: no sun direction given (ground replay without metadata); the IPU estimates it.
             let norm = sun.iter().map(|c| c * c).sum::<f32>().sqrt();
-            if norm.is_nan() || (norm - 1.0).abs() > SUN_NORM_TOLERANCE {
+            if sun != [0.0; 3] && (norm.is_nan() || (norm - 1.0).abs() > SUN_NORM_TOLERANCE) {
                 return Err(bad(at, "sun direction is not a unit vector"));
             }
             let at = r.offset();

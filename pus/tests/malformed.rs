@@ -173,6 +173,15 @@ fn bad_application_data_per_tc() {
         app_data_offset(f, &process(1, 0, &sun(f32::INFINITY, 0.0, 0.0), 0)),
         Some(6)
     );
+    // The all-zero sun vector means "not given" and is accepted.
+    assert!(
+        parse_tc(
+            &TcBuilder::new(1, 1)
+                .build_raw(f, &process(1, 0, &sun(0.0, 0.0, 0.0), 0))
+                .unwrap()
+        )
+        .is_ok()
+    );
     assert_eq!(app_data_offset(f, &process(2, 0, &unit, 3)), Some(18));
     assert_eq!(app_data_offset(f, &process(3, 0, &unit, 9)), Some(18));
     assert_eq!(app_data_offset(f, &process(1, 0, &unit, 0)[..19]), Some(18));
