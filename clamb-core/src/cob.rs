@@ -265,10 +265,8 @@ struct BodySums {
     wxx: f64,
     wyy: f64,
     wxy: f64,
-    min_x: usize,
-    max_x: usize,
-    min_y: usize,
-    max_y: usize,
+    /// A lit pixel of the body is on the image border.
+    touches_border: bool,
     saturated: bool,
 }
 
@@ -430,11 +428,7 @@ impl CobProcessor {
         if body.saturated {
             report.flags.insert(CobFlags::SATURATED);
         }
-        if body.min_x == 0
-            || body.min_y == 0
-            || body.max_x + 1 == self.width
-            || body.max_y + 1 == self.height
-        {
+        if body.touches_border {
             report.flags.insert(CobFlags::TOUCHES_BORDER);
             valid = false;
         }
@@ -495,9 +489,13 @@ impl CobProcessor {
         let stride = self.grid_w + 2;
         for (y, row) in pixels.chunks_exact(self.width).enumerate() {
             let base = (y / self.cell + 1) * stride + 1;
-            for (gx, chunk) in row.chunks(self.cell).enumerate() {
-                let lit = chunk.iter().filter(|&&v| v > threshold).count() as u16;
-                self.counts[base + gx] += lit;
+            let counts = &mut self.counts[base..base + self.grid_w];
+            if self.cell == 4 {
+                count_row::<4>(row, threshold, counts);
+            } else {
+                for (count, chunk) in counts.iter_mut().zip(row.chunks(self.cell)) {
+                    *count += chunk.iter().map(|&v| (v > threshold) as u16).sum::<u16>();
+                }
             }
         }
     }
@@ -716,54 +714,71 @@ impl CobProcessor {
             self.body_of_basin[root as usize] = self.bodies.len() as u32;
             self.bodies.push(BodySums {
                 root,
-                min_x: usize::MAX,
-                min_y: usize::MAX,
                 ..BodySums::default()
             });
         }
     }
 
-    /// Stage 4: weighted sums of each body's lit pixels.
+    /// Stage 4: weighted sums of each body's lit pixels, by runs of cells of one body along a row
+    /// (integer sums within a run, relative to its start so they cannot overflow).
     fn accumulate(&mut self, image: &GrayImage, threshold: u16, full_scale: u16) {
+        /// Longest run summed in integers: 65535 * 4096^3 < 2^64.
+        const MAX_RUN: usize = 4096;
         let pixels = image.pixels();
-        for gy in 0..self.grid_h {
-            for gx in 0..self.grid_w {
-                let label = self.labels[self.padded_index(gx, gy)];
-                if label == NO_LABEL {
-                    continue;
+        let stride = self.grid_w + 2;
+        for y in 0..self.height {
+            let row = &pixels[y * self.width..(y + 1) * self.width];
+            let cells = &self.labels[(y / self.cell + 1) * stride + 1..][..self.grid_w];
+            let body_at = |gx: usize| match cells[gx] {
+                NO_LABEL => NO_LABEL,
+                label => self.body_of_basin[label as usize],
+            };
+            let mut gx = 0;
+            while gx < self.grid_w {
+                let body = body_at(gx);
+                let mut end = gx + 1;
+                while end < self.grid_w && body_at(end) == body {
+                    end += 1;
                 }
-                let body = self.body_of_basin[label as usize];
-                if body == NO_LABEL {
-                    continue;
-                }
-                let x0 = gx * self.cell;
-                let y0 = gy * self.cell;
-                let x1 = (x0 + self.cell).min(self.width);
-                let y1 = (y0 + self.cell).min(self.height);
-                let sums = &mut self.bodies[body as usize];
-                for y in y0..y1 {
-                    let row = &pixels[y * self.width + x0..y * self.width + x1];
-                    for (dx, &v) in row.iter().enumerate() {
-                        if v <= threshold {
+                if body != NO_LABEL {
+                    let (x_start, x_end) = (gx * self.cell, (end * self.cell).min(self.width));
+                    let sums = &mut self.bodies[body as usize];
+                    for x0 in (x_start..x_end).step_by(MAX_RUN) {
+                        let run = &row[x0..(x0 + MAX_RUN).min(x_end)];
+                        let (mut n, mut s0, mut s1, mut s2) = (0u32, 0u64, 0u64, 0u64);
+                        let mut saturated = false;
+                        for (dx, &v) in run.iter().enumerate() {
+                            let lit = v > threshold;
+                            let w = if lit { v as u64 } else { 0 };
+                            let dx = dx as u64;
+                            n += lit as u32;
+                            s0 += w;
+                            s1 += w * dx;
+                            s2 += w * dx * dx;
+                            saturated |= lit && v == full_scale;
+                        }
+                        if n == 0 {
                             continue;
                         }
-                        let x = x0 + dx;
-                        let w = v as f64;
-                        let (fx, fy) = (x as f64, y as f64);
-                        sums.pixels += 1;
-                        sums.w += w;
-                        sums.wx += w * fx;
-                        sums.wy += w * fy;
-                        sums.wxx += w * fx * fx;
-                        sums.wyy += w * fy * fy;
-                        sums.wxy += w * fx * fy;
-                        sums.min_x = sums.min_x.min(x);
-                        sums.max_x = sums.max_x.max(x);
-                        sums.min_y = sums.min_y.min(y);
-                        sums.max_y = sums.max_y.max(y);
-                        sums.saturated |= v == full_scale;
+                        let (xs, fy) = (x0 as f64, y as f64);
+                        let (s0, s1, s2) = (s0 as f64, s1 as f64, s2 as f64);
+                        let wx = s1 + xs * s0;
+                        sums.pixels += n;
+                        sums.w += s0;
+                        sums.wx += wx;
+                        sums.wxx += s2 + 2.0 * xs * s1 + xs * xs * s0;
+                        sums.wy += fy * s0;
+                        sums.wyy += fy * fy * s0;
+                        sums.wxy += fy * wx;
+                        sums.saturated |= saturated;
+                        let last = x0 + run.len() - 1;
+                        sums.touches_border |= y == 0
+                            || y + 1 == self.height
+                            || (x0 == 0 && run[0] > threshold)
+                            || (last + 1 == self.width && run[run.len() - 1] > threshold);
                     }
                 }
+                gx = end;
             }
         }
     }
@@ -811,6 +826,19 @@ impl CobProcessor {
         let dy = across.y - los.y / los.z * across.z;
         let n = dx.hypot(dy);
         (phase, (n > 1e-9).then(|| (dx / n, dy / n)))
+    }
+}
+
+/// Lit pixels of one row per cell of `C` pixels (the default cell size, unrolled).
+fn count_row<const C: usize>(row: &[u16], threshold: u16, counts: &mut [u16]) {
+    let mut chunks = row.chunks_exact(C);
+    for (count, chunk) in counts.iter_mut().zip(&mut chunks) {
+        let chunk: &[u16; C] = chunk.try_into().unwrap_or(&[0; C]);
+        *count += chunk.iter().map(|&v| (v > threshold) as u16).sum::<u16>();
+    }
+    let rest = chunks.remainder();
+    if let Some(last) = counts.get_mut(row.len() / C) {
+        *last += rest.iter().map(|&v| (v > threshold) as u16).sum::<u16>();
     }
 }
 

@@ -180,6 +180,8 @@ fn level_sizes(width: usize, height: usize, levels: usize) -> Vec<(usize, usize)
 }
 
 const NO_FEATURE: u32 = u32::MAX;
+/// Largest patch side: the largest window plus the gradient border.
+const MAX_PATCH: usize = 63 + 2;
 /// Corners a grid cell of side `min_distance` can hold while pairwise `min_distance` apart.
 const GRID_SLOTS: usize = 4;
 
@@ -201,7 +203,8 @@ pub struct KltTracker {
     box_rows: Vec<[Vec<f32>; 3]>,
     /// Block sums of the three products for one row.
     vertical: [Vec<f32>; 3],
-    candidates: Vec<u32>,
+    /// Local maxima above the quality threshold: (response, pixel index).
+    candidates: Vec<(f32, u32)>,
     grid: Vec<u32>,
     grid_w: usize,
     corners: Vec<(f32, f32)>,
@@ -459,20 +462,24 @@ impl KltTracker {
         }
         let threshold = (self.config.quality_level * max).max(f32::MIN_POSITIVE);
         let r = &self.response;
+        let span = w - 2 * margin;
         for y in margin..h - margin {
-            for x in margin..w - margin {
-                let i = y * w + x;
-                let v = r[i];
-                if v < threshold {
-                    continue;
-                }
+            // Nine equal-length views of the 3 x 3 neighbourhood, so the scan has no bounds checks.
+            let view = |dy: usize, dx: usize| &r[(y + dy - 1) * w + margin + dx - 1..][..span];
+            let (ul, uc, ur) = (view(0, 0), view(0, 1), view(0, 2));
+            let (ml, mc, mr) = (view(1, 0), view(1, 1), view(1, 2));
+            let (dl, dc, dr) = (view(2, 0), view(2, 1), view(2, 2));
+            for i in 0..span {
+                let v = mc[i];
                 // Strictly above the neighbours before it in raster order, not below the ones
                 // after it: exactly one pixel of a plateau survives.
-                let before = v > r[i - w - 1] && v > r[i - w] && v > r[i - w + 1] && v > r[i - 1];
-                let after =
-                    v >= r[i + 1] && v >= r[i + w - 1] && v >= r[i + w] && v >= r[i + w + 1];
+                if v < threshold || v <= ml[i] || v < mr[i] {
+                    continue;
+                }
+                let before = v > ul[i] && v > uc[i] && v > ur[i];
+                let after = v >= dl[i] && v >= dc[i] && v >= dr[i];
                 if before && after {
-                    self.candidates.push(i as u32);
+                    self.candidates.push((v, (y * w + margin + i) as u32));
                 }
             }
         }
@@ -480,16 +487,18 @@ impl KltTracker {
         let min_distance = self.config.min_distance;
         let spacing = min_distance.max(1.0);
         self.grid.fill(NO_FEATURE);
-        let order = |a: &u32, b: &u32| r[*b as usize].total_cmp(&r[*a as usize]).then(a.cmp(b));
+        let order = |a: &(f32, u32), b: &(f32, u32)| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1));
         let mut start = 0;
         while start < self.candidates.len() && self.corners.len() < max_features {
             let rest = &mut self.candidates[start..];
-            let chunk = (4 * max_features).min(rest.len());
+            // Most of the strongest corners survive the distance test: sort only a chunk, and
+            // a larger one each time more are needed.
+            let chunk = ((4 * max_features) << (start / (4 * max_features)).min(8)).min(rest.len());
             if chunk < rest.len() {
                 rest.select_nth_unstable_by(chunk - 1, order);
             }
             rest[..chunk].sort_unstable_by(order);
-            for &index in &rest[..chunk] {
+            for &(_, index) in &rest[..chunk] {
                 let (x, y) = ((index as usize % w) as f32, (index as usize / w) as f32);
                 let (cx, cy) = ((x / spacing) as usize, (y / spacing) as usize);
                 if min_distance > 0.0
@@ -715,19 +724,22 @@ fn sample_patch(image: &[f32], lw: usize, lh: usize, x0: f32, y0: f32, n: usize,
             }
         }
     } else {
-        let at = |x: isize, y: isize| {
-            let x = x.clamp(0, lw as isize - 1) as usize;
-            let y = y.clamp(0, lh as isize - 1) as usize;
-            image[y * lw + x]
-        };
+        // Near the border: clamp the n + 1 columns and rows once, then the same blend.
+        let mut columns = [0usize; MAX_PATCH + 1];
+        let mut rows = [0usize; MAX_PATCH + 1];
+        for k in 0..=n {
+            columns[k] = ix.saturating_add(k as isize).clamp(0, lw as isize - 1) as usize;
+            rows[k] = iy.saturating_add(k as isize).clamp(0, lh as isize - 1) as usize * lw;
+        }
         for j in 0..n {
-            let y = iy.saturating_add(j as isize);
+            let (r0, r1) = (rows[j], rows[j + 1]);
+            let o = &mut out[j * n..(j + 1) * n];
             for i in 0..n {
-                let x = ix.saturating_add(i as isize);
-                out[j * n + i] = w00 * at(x, y)
-                    + w01 * at(x.saturating_add(1), y)
-                    + w10 * at(x, y.saturating_add(1))
-                    + w11 * at(x.saturating_add(1), y.saturating_add(1));
+                let (c0, c1) = (columns[i], columns[i + 1]);
+                o[i] = w00 * image[r0 + c0]
+                    + w01 * image[r0 + c1]
+                    + w10 * image[r1 + c0]
+                    + w11 * image[r1 + c1];
             }
         }
     }
