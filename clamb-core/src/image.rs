@@ -105,7 +105,10 @@ impl GrayImage {
 
     /// The value of pixel (x, y). Panics if out of bounds (a caller contract violation).
     pub fn get(&self, x: usize, y: usize) -> u16 {
-        assert!(x < self.width && y < self.height, "pixel ({x}, {y}) outside image");
+        assert!(
+            x < self.width && y < self.height,
+            "pixel ({x}, {y}) outside image"
+        );
         self.pixels[y * self.width + x]
     }
 }
@@ -118,7 +121,10 @@ mod tests {
     fn rejects_wrong_sizes_and_ranges() {
         assert_eq!(
             GrayImage::new(0, 4, BitDepth::Eight, vec![]),
-            Err(ImageError::Empty { width: 0, height: 4 })
+            Err(ImageError::Empty {
+                width: 0,
+                height: 4
+            })
         );
         assert_eq!(
             GrayImage::new(2, 2, BitDepth::Eight, vec![0; 3]),

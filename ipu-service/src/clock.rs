@@ -36,7 +36,11 @@ impl MissionClock {
 
     /// Milliseconds since the service started (the reassembly clock, uptime).
     pub fn uptime_ms(&self) -> u64 {
-        self.start.elapsed().as_millis().try_into().unwrap_or(u64::MAX)
+        self.start
+            .elapsed()
+            .as_millis()
+            .try_into()
+            .unwrap_or(u64::MAX)
     }
 }
 

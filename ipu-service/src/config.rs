@@ -11,7 +11,7 @@ use clamb_core::config::ClambConfig;
 
 use crate::core::CoreConfig;
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct ServiceConfig {
     pub links: LinkSettings,
@@ -61,17 +61,6 @@ pub struct TimingSettings {
     pub shutdown_grace_ms: u64,
 }
 
-impl Default for ServiceConfig {
-    fn default() -> Self {
-        Self {
-            links: LinkSettings::default(),
-            storage: StorageSettings::default(),
-            timing: TimingSettings::default(),
-            clamb: ClambConfig::default(),
-        }
-    }
-}
-
 impl Default for LinkSettings {
     fn default() -> Self {
         let d = transport::LinkConfig::default();
@@ -82,7 +71,9 @@ impl Default for LinkSettings {
             ipu_logical_address: d.ipu_logical_address,
             obc_logical_address: d.obc_logical_address,
             max_packet_len: d.max_packet_len,
-            tm_queue_depth: d.tm_queue_depth,
+            // Room for a full window of replies on both links under load (transport's default is
+            // sized for one client).
+            tm_queue_depth: d.tm_queue_depth.max(2048),
             write_timeout_ms: d.write_timeout.as_millis() as u64,
         }
     }
@@ -132,10 +123,8 @@ impl ServiceConfig {
             path: name.clone(),
             source,
         })?;
-        let config: Self = toml::from_str(&text).map_err(|source| ConfigError::Parse {
-            path: name,
-            source,
-        })?;
+        let config: Self =
+            toml::from_str(&text).map_err(|source| ConfigError::Parse { path: name, source })?;
         config.validate()?;
         Ok(config)
     }

@@ -46,10 +46,6 @@ pub struct CoreConfig {
     pub hk_enabled: bool,
 }
 
-/// A sun vector whose norm is this far from 1 is refused (f32 unit vectors from clients are good
-/// to about 1e-7; this leaves room for a vector written with a few decimals).
-const SUN_NORM_TOLERANCE: f32 = 1e-3;
-
 /// How often stale uplink transfers are looked for (the ICD timeout is 10 s by default).
 const TRANSFER_EXPIRY_TICK: Duration = Duration::from_millis(250);
 
@@ -224,16 +220,21 @@ where
         match command {
             Telecommand::Ping => {
                 let accepted = self.accept(route, &header);
-                self.sink
-                    .send(route, reply(&header, TmReport::AliveReport));
+                self.sink.send(route, reply(&header, TmReport::AliveReport));
                 self.sink.send_opt(route, accepted.complete());
             }
             Telecommand::HkEnablePeriodic { structure_ids }
             | Telecommand::HkDisablePeriodic { structure_ids }
             | Telecommand::HkOneShot { structure_ids }
-                if structure_ids.iter().any(|&id| id != HK_STRUCTURE_IPU_STATUS) =>
+                if structure_ids
+                    .iter()
+                    .any(|&id| id != HK_STRUCTURE_IPU_STATUS) =>
             {
-                self.reject(route, &header, FailureNotice::InvalidApplicationData { offset: 2 });
+                self.reject(
+                    route,
+                    &header,
+                    FailureNotice::InvalidApplicationData { offset: 2 },
+                );
             }
             Telecommand::HkEnablePeriodic { .. } | Telecommand::HkDisablePeriodic { .. } => {
                 let accepted = self.accept(route, &header);
@@ -377,7 +378,12 @@ where
         };
         match self.store.insert(image_id, stored) {
             Ok(()) => {
-                info!(image_id, width = header.width, height = header.height, "image stored");
+                info!(
+                    image_id,
+                    width = header.width,
+                    height = header.height,
+                    "image stored"
+                );
                 self.emit_event(Event::ImageStored {
                     image_id,
                     width: header.width,
@@ -408,12 +414,7 @@ where
         reference_image_id: u16,
     ) {
         let route = Route::ReplyTo(link);
-        // Offset of the sun vector in the 8,1 application data: function ID (2), image ID (2),
-        // algorithm (1), target (1).
-        let Ok(sun) = check_sun(sun) else {
-            self.reject(route, header, FailureNotice::InvalidApplicationData { offset: 6 });
-            return;
-        };
+        let sun = sun_direction(sun);
         let Ok(image) = self.store.get(image_id).map(|s| s.image.clone()) else {
             self.reject(route, header, FailureNotice::NoSuchImage { image_id });
             return;
@@ -636,7 +637,10 @@ where
     fn expire_transfers(&mut self) {
         let now = self.sink.clock().uptime_ms();
         for abort in self.reassembler.expire(now) {
-            warn!(transaction_id = abort.transaction_id, "uplink transfer timed out");
+            warn!(
+                transaction_id = abort.transaction_id,
+                "uplink transfer timed out"
+            );
             self.sink
                 .send(Route::Unsolicited, TmMessage::unsolicited(abort.report()));
             self.emit_event(Event::TransferAborted {
@@ -657,11 +661,14 @@ where
             .values()
             .any(|j| matches!(j.state, Some(JobState::Running { .. })));
         let status = IpuStatus {
-            mode: if running { Mode::Processing } else { Mode::Idle },
+            mode: if running {
+                Mode::Processing
+            } else {
+                Mode::Idle
+            },
             active_link: hk_link(links.active_link).unwrap_or(Link::Nominal),
             images_stored: u8::try_from(self.store.len()).unwrap_or(u8::MAX),
-            transfers_in_progress: u8::try_from(self.reassembler.in_progress())
-                .unwrap_or(u8::MAX),
+            transfers_in_progress: u8::try_from(self.reassembler.in_progress()).unwrap_or(u8::MAX),
             tcs_accepted: self.counters.tcs_accepted,
             tcs_rejected: self.counters.tcs_rejected,
             // This report is counted too: it is sent right after.
@@ -685,8 +692,10 @@ where
     }
 
     fn emit_event(&mut self, event: Event) {
-        self.sink
-            .send(Route::Unsolicited, TmMessage::unsolicited(TmReport::Event(event)));
+        self.sink.send(
+            Route::Unsolicited,
+            TmMessage::unsolicited(TmReport::Event(event)),
+        );
     }
 
     fn on_link_event(&mut self, event: LinkEvent) {
@@ -703,13 +712,15 @@ where
             LinkEvent::EepDiscarded { link, .. } => {
                 hk_link(link).map(|link| Event::EepReceived { link })
             }
-            LinkEvent::FramingError { link, fault } => hk_link(link).map(|link| Event::FramingError {
-                link,
-                reason: framing_reason(fault),
-            }),
-            LinkEvent::Discarded { .. } | LinkEvent::TimeCode { .. } | LinkEvent::TmDropped { .. } => {
-                None
+            LinkEvent::FramingError { link, fault } => {
+                hk_link(link).map(|link| Event::FramingError {
+                    link,
+                    reason: framing_reason(fault),
+                })
             }
+            LinkEvent::Discarded { .. }
+            | LinkEvent::TimeCode { .. }
+            | LinkEvent::TmDropped { .. } => None,
         };
         if let Some(event) = pus_event {
             self.emit_event(event);
@@ -769,24 +780,10 @@ fn framing_reason(fault: FramingFault) -> FramingReason {
     }
 }
 
-/// The sun vector of a process-image TC: all zeros asks the IPU to estimate the illumination;
-/// otherwise it must be a finite unit vector.
-fn check_sun(sun: [f32; 3]) -> Result<Option<Vec3>, ()> {
-    if sun == [0.0; 3] {
-        return Ok(None);
-    }
-    if sun.iter().any(|v| !v.is_finite()) {
-        return Err(());
-    }
-    let norm = sun.iter().map(|v| v * v).sum::<f32>().sqrt();
-    if (norm - 1.0).abs() > SUN_NORM_TOLERANCE {
-        return Err(());
-    }
-    Ok(Some(Vec3::new(
-        f64::from(sun[0]),
-        f64::from(sun[1]),
-        f64::from(sun[2]),
-    )))
+/// The sun vector of a process-image TC (`pus` has checked it is a unit vector or all zeros):
+/// all zeros asks the IPU to estimate the illumination.
+fn sun_direction(sun: [f32; 3]) -> Option<Vec3> {
+    (sun != [0.0; 3]).then(|| Vec3::new(f64::from(sun[0]), f64::from(sun[1]), f64::from(sun[2])))
 }
 
 /// The image record's pixels as a `GrayImage` (the record's length was checked by `pus`).
@@ -819,12 +816,11 @@ mod tests {
     use super::*;
 
     #[test]
-    fn sun_vectors_are_checked() {
-        assert_eq!(check_sun([0.0; 3]), Ok(None));
-        assert!(check_sun([f32::NAN, 0.0, 1.0]).is_err());
-        assert!(check_sun([0.0, 0.0, f32::INFINITY]).is_err());
-        assert!(check_sun([0.5, 0.0, 0.5]).is_err());
-        let v = check_sun([0.6, 0.0, 0.8]).unwrap().unwrap();
-        assert!((v.norm() - 1.0).abs() < 1e-6);
+    fn the_zero_sun_vector_asks_for_an_estimate() {
+        assert_eq!(sun_direction([0.0; 3]), None);
+        assert_eq!(
+            sun_direction([0.6, 0.0, 0.8]).map(|v| v.z as f32),
+            Some(0.8)
+        );
     }
 }

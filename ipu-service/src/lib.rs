@@ -51,7 +51,12 @@ impl RunningIpu {
 /// parameters initialised from `config.clamb`.
 pub async fn start_ipsw(config: &ServiceConfig) -> std::io::Result<RunningIpu> {
     let processor = processing::IpswProcessor::new(config.clamb.clone());
-    start(config, processor, processing::initial_parameters(&config.clamb)).await
+    start(
+        config,
+        processor,
+        processing::initial_parameters(&config.clamb),
+    )
+    .await
 }
 
 /// Binds the links and starts the IPU with `processor` on its worker thread.
@@ -76,7 +81,8 @@ where
         let transport::LinkChannels {
             inbound, events, ..
         } = channels;
-        core.run(inbound, events, worker_events, core_shutdown).await;
+        core.run(inbound, events, worker_events, core_shutdown)
+            .await;
         link_shutdown.cancel();
         let _ = links_task.await;
     });

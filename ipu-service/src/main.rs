@@ -9,7 +9,10 @@ use clap::{Parser, ValueEnum};
 use ipu_service::ServiceConfig;
 
 #[derive(Debug, Parser)]
-#[command(version, about = "Emulated HERA Image Processing Unit: PUS-C over SpaceWire-over-TCP")]
+#[command(
+    version,
+    about = "Emulated HERA Image Processing Unit: PUS-C over SpaceWire-over-TCP"
+)]
 struct Cli {
     /// TOML configuration file (every key optional; see docs/service.md).
     #[arg(long, value_name = "FILE")]

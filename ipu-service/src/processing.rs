@@ -70,9 +70,10 @@ impl IpswProcessor {
             .is_some_and(|c| c.config() == &config && c.size() == (width, height));
         if !planned {
             self.clamb = None;
-            let clamb = Clamb::new(&config, width, height).map_err(|_| ProcessFailure::Algorithm {
-                reason: REASON_INVALID_CONFIGURATION,
-            })?;
+            let clamb =
+                Clamb::new(&config, width, height).map_err(|_| ProcessFailure::Algorithm {
+                    reason: REASON_INVALID_CONFIGURATION,
+                })?;
             self.clamb = Some(clamb);
         }
         let clamb = self.clamb.as_mut().expect("planned above");

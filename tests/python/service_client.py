@@ -37,6 +37,7 @@ class Link:
         self.sock = socket.create_connection(("127.0.0.1", port), timeout=30)
         self.buf = b""
         self.seq = 0
+        self.unsolicited = []
 
     def send_packet(self, space_packet):
         spw = bytes([IPU_ADDRESS, 0x02, 0x00, 0x00]) + space_packet
@@ -70,11 +71,15 @@ class Link:
             return PusTm.unpack(payload[4:], timestamp_len=7)
 
     def until_done(self, request_id):
-        """TM up to the final verification report of request_id: list of (service, subtype, data)."""
+        """TM up to the final verification report of request_id: list of (service, subtype, data).
+        Unsolicited TM (events, periodic HK: destination ID 0) is kept apart in self.unsolicited."""
         seen = []
         while True:
             tm = self.recv_tm()
             data = bytes(tm.source_data)
+            if tm.service in (3, 5) and tm.pus_tm_sec_header.dest_id == 0:
+                self.unsolicited.append((tm.service, tm.subservice))
+                continue
             seen.append((tm.service, tm.subservice, data))
             if tm.service == 1 and data[:4] == request_id and tm.subservice in (2, 4, 7, 8):
                 return seen
@@ -133,6 +138,7 @@ def main():
     bad = link.until_done(rid)
     result["bad_crc"] = [[s, t, struct.unpack(">H", d[4:6])[0]] for s, t, d in bad]
     result["truth"] = {"centre": [CX, CY], "radius": RADIUS}
+    result["unsolicited"] = link.unsolicited
     print(json.dumps(result))
 
 

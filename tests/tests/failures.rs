@@ -92,7 +92,10 @@ async fn malformed_tcs_get_one_acceptance_failure_each() {
         .unwrap();
     let tms = exchange(&mut obc, bad_algorithm).await;
     assert_eq!(types(&tms), [MessageType::ACCEPTANCE_FAILURE]);
-    assert_eq!(notice_of(&tms[0]).code(), FailureCode::InvalidApplicationData);
+    assert_eq!(
+        notice_of(&tms[0]).code(),
+        FailureCode::InvalidApplicationData
+    );
 
     // A NaN sun vector.
     let nan_sun = Telecommand::ProcessImage {
@@ -104,7 +107,10 @@ async fn malformed_tcs_get_one_acceptance_failure_each() {
     };
     let tms = exchange(&mut obc, tc(105, &nan_sun)).await;
     assert_eq!(types(&tms), [MessageType::ACCEPTANCE_FAILURE]);
-    assert_eq!(notice_of(&tms[0]).code(), FailureCode::InvalidApplicationData);
+    assert_eq!(
+        notice_of(&tms[0]).code(),
+        FailureCode::InvalidApplicationData
+    );
 
     // No such image.
     let tms = exchange(
@@ -136,13 +142,22 @@ async fn broken_transfers_are_dropped_with_13_16_and_1_8() {
     let tms = exchange(&mut obc, tc(1, &parts[0])).await;
     assert_eq!(
         types(&tms),
-        [MessageType::ACCEPTANCE_SUCCESS, MessageType::COMPLETION_SUCCESS]
+        [
+            MessageType::ACCEPTANCE_SUCCESS,
+            MessageType::COMPLETION_SUCCESS
+        ]
     );
     let tms = exchange(&mut obc, tc(2, &parts[2])).await;
     let kinds = types(&tms);
     assert_eq!(kinds[0], MessageType::ACCEPTANCE_SUCCESS);
-    assert!(kinds.contains(&MessageType::LARGE_UPLINK_ABORT), "{kinds:?}");
-    assert!(kinds.contains(&MessageType::COMPLETION_FAILURE), "{kinds:?}");
+    assert!(
+        kinds.contains(&MessageType::LARGE_UPLINK_ABORT),
+        "{kinds:?}"
+    );
+    assert!(
+        kinds.contains(&MessageType::COMPLETION_FAILURE),
+        "{kinds:?}"
+    );
     assert_eq!(kinds.len(), 4, "{kinds:?}");
     let abort = tms
         .iter()
@@ -172,7 +187,10 @@ async fn broken_transfers_are_dropped_with_13_16_and_1_8() {
     let tms = exchange(&mut obc, tc(3, &parts[1])).await;
     assert_eq!(
         types(&tms),
-        [MessageType::ACCEPTANCE_SUCCESS, MessageType::COMPLETION_FAILURE]
+        [
+            MessageType::ACCEPTANCE_SUCCESS,
+            MessageType::COMPLETION_FAILURE
+        ]
     );
 
     // A repeated first part on a busy transaction aborts it.
@@ -195,13 +213,23 @@ async fn a_stalled_transfer_times_out_with_an_unsolicited_13_16() {
     let set = Telecommand::SetParameters {
         values: vec![(ParamId::TransferTimeoutMs, ParamValue::U32(200))],
     };
-    obc.execute(&set, WAIT).await.unwrap().into_result().unwrap();
+    obc.execute(&set, WAIT)
+        .await
+        .unwrap()
+        .into_result()
+        .unwrap();
     obc.drain_pending();
     let image = lambert_sphere(100, 100, 50.0, 50.0, 20.0, sun_at(30.0, 0.0), 200.0);
     let parts = image_parts(4, &image, CucTime::new(0, 0), 4_000).unwrap();
-    obc.execute(&parts[0], WAIT).await.unwrap().into_result().unwrap();
+    obc.execute(&parts[0], WAIT)
+        .await
+        .unwrap()
+        .into_result()
+        .unwrap();
     let abort = obc
-        .wait_for(WAIT, |tm| tm.header.message_type == MessageType::LARGE_UPLINK_ABORT)
+        .wait_for(WAIT, |tm| {
+            tm.header.message_type == MessageType::LARGE_UPLINK_ABORT
+        })
         .await
         .unwrap();
     assert_eq!(abort.header.destination_id, 0, "unsolicited");
@@ -251,9 +279,11 @@ async fn full_store_and_full_queue_answer_busy() {
         reference_image_id: 0,
     };
     let first = obc.send(&process(1)).await.unwrap();
-    obc.wait_for(WAIT, |tm| tm.report == TmReport::StartSuccess { request_id: first })
-        .await
-        .unwrap();
+    obc.wait_for(WAIT, |tm| {
+        tm.report == TmReport::StartSuccess { request_id: first }
+    })
+    .await
+    .unwrap();
     let second = obc.send(&process(2)).await.unwrap();
     let third = obc.execute(&process(1), WAIT).await.unwrap();
     assert_eq!(
@@ -262,8 +292,16 @@ async fn full_store_and_full_queue_answer_busy() {
             resource: BusyResource::ProcessingQueue
         })
     );
-    obc.follow(first, WAIT).await.unwrap().into_result().unwrap();
-    obc.follow(second, WAIT).await.unwrap().into_result().unwrap();
+    obc.follow(first, WAIT)
+        .await
+        .unwrap()
+        .into_result()
+        .unwrap();
+    obc.follow(second, WAIT)
+        .await
+        .unwrap()
+        .into_result()
+        .unwrap();
     ipu.shutdown();
     ipu.stopped().await;
 }
@@ -289,13 +327,19 @@ async fn blank_image_deadline_and_abort_fail_the_request_and_leave_the_ipu_healt
     };
     assert_eq!(notice, FailureNotice::AlgorithmFailure { reason: 1 });
     let event = obc
-        .wait_for(WAIT, |tm| matches!(tm.report, TmReport::Event(_)))
+        .wait_for(WAIT, |tm| {
+            matches!(tm.report, TmReport::Event(Event::ProcessingFailed { .. }))
+        })
         .await
         .unwrap();
-    assert!(matches!(
+    assert_eq!(
         event.report,
-        TmReport::Event(Event::ProcessingFailed { image_id: 1, .. })
-    ));
+        TmReport::Event(Event::ProcessingFailed {
+            image_id: 1,
+            code: FailureCode::AlgorithmFailure,
+            reason: 1
+        })
+    );
 
     // Deadline: 100 ms (the table's minimum) against a slow full-resolution paper chain.
     let image = lambert_sphere(1020, 1020, 500.0, 480.0, 300.0, sun, 200.0);
@@ -303,7 +347,11 @@ async fn blank_image_deadline_and_abort_fail_the_request_and_leave_the_ipu_healt
     let set = Telecommand::SetParameters {
         values: vec![(ParamId::DeadlineMs, ParamValue::U32(100))],
     };
-    obc.execute(&set, WAIT).await.unwrap().into_result().unwrap();
+    obc.execute(&set, WAIT)
+        .await
+        .unwrap()
+        .into_result()
+        .unwrap();
     let v = obc
         .execute(&ProcessRequest::clamb(2, sun_f32(sun)).telecommand(), WAIT)
         .await
@@ -312,20 +360,33 @@ async fn blank_image_deadline_and_abort_fail_the_request_and_leave_the_ipu_healt
         v.outcome,
         ipu_tools::client::Outcome::Failed(FailureNotice::DeadlineExceeded { deadline_ms: 100 })
     );
-    assert!(v.reports.is_empty(), "no 220,1 after a deadline: {:?}", v.reports);
+    assert!(
+        v.reports.is_empty(),
+        "no 220,1 after a deadline: {:?}",
+        v.reports
+    );
 
     // Abort a running request.
     let set = Telecommand::SetParameters {
         values: vec![(ParamId::DeadlineMs, ParamValue::U32(48_000))],
     };
-    obc.execute(&set, WAIT).await.unwrap().into_result().unwrap();
+    obc.execute(&set, WAIT)
+        .await
+        .unwrap()
+        .into_result()
+        .unwrap();
     let running = obc
         .send(&ProcessRequest::clamb(2, sun_f32(sun)).telecommand())
         .await
         .unwrap();
-    obc.wait_for(WAIT, |tm| tm.report == TmReport::StartSuccess { request_id: running })
-        .await
-        .unwrap();
+    obc.wait_for(WAIT, |tm| {
+        tm.report
+            == TmReport::StartSuccess {
+                request_id: running,
+            }
+    })
+    .await
+    .unwrap();
     obc.execute(&Telecommand::AbortProcessing, WAIT)
         .await
         .unwrap()
@@ -338,7 +399,10 @@ async fn blank_image_deadline_and_abort_fail_the_request_and_leave_the_ipu_healt
     );
 
     // Healthy: a new request on the same image completes.
-    let result = obc.process(ProcessRequest::clamb(2, sun_f32(sun))).await.unwrap();
+    let result = obc
+        .process(ProcessRequest::clamb(2, sun_f32(sun)))
+        .await
+        .unwrap();
     assert!(matches!(result.report, TmReport::Clamb(_)));
     ipu.shutdown();
     ipu.stopped().await;
@@ -351,7 +415,12 @@ async fn invalid_parameter_sets_change_nothing() {
     let report_all = Telecommand::ReportParameters {
         ids: vec![ParamId::RadiusFactorCount, ParamId::DeadlineMs],
     };
-    let before = obc.execute(&report_all, WAIT).await.unwrap().into_result().unwrap();
+    let before = obc
+        .execute(&report_all, WAIT)
+        .await
+        .unwrap()
+        .into_result()
+        .unwrap();
 
     // One good value and one out of range: the whole TC is rejected.
     let set = Telecommand::SetParameters {
@@ -365,15 +434,29 @@ async fn invalid_parameter_sets_change_nothing() {
         v.outcome,
         ipu_tools::client::Outcome::Rejected(FailureNotice::ParameterOutOfRange { .. })
     ));
-    let after = obc.execute(&report_all, WAIT).await.unwrap().into_result().unwrap();
+    let after = obc
+        .execute(&report_all, WAIT)
+        .await
+        .unwrap()
+        .into_result()
+        .unwrap();
     assert_eq!(before.reports[0].report, after.reports[0].report);
 
     // A good set changes exactly what it names.
     let set = Telecommand::SetParameters {
         values: vec![(ParamId::DeadlineMs, ParamValue::U32(20_000))],
     };
-    obc.execute(&set, WAIT).await.unwrap().into_result().unwrap();
-    let after = obc.execute(&report_all, WAIT).await.unwrap().into_result().unwrap();
+    obc.execute(&set, WAIT)
+        .await
+        .unwrap()
+        .into_result()
+        .unwrap();
+    let after = obc
+        .execute(&report_all, WAIT)
+        .await
+        .unwrap()
+        .into_result()
+        .unwrap();
     let TmReport::ParameterReport(values) = &after.reports[0].report else {
         panic!()
     };

@@ -10,7 +10,6 @@ mod common;
 
 use std::time::Duration;
 
-use bytes::Bytes;
 use common::*;
 use ipu_tools::client::{ClientError, ProcessRequest, image_parts};
 use pus::events::{Event, FramingReason};
@@ -31,7 +30,12 @@ async fn nominal_link_lost_mid_upload_the_redundant_link_finishes_it() {
     let image = lambert_sphere(1020, 1020, cx, cy, r, sun, 210.0);
     let parts = image_parts(6, &image, CucTime::new(0, 0), 65_280).unwrap();
     for part in &parts[..7] {
-        nominal_obc.execute(part, WAIT).await.unwrap().into_result().unwrap();
+        nominal_obc
+            .execute(part, WAIT)
+            .await
+            .unwrap()
+            .into_result()
+            .unwrap();
     }
     // Part 8 goes out and the link dies before its verification is read.
     let in_flight = nominal_obc.send(&parts[7]).await.unwrap();
@@ -40,24 +44,47 @@ async fn nominal_link_lost_mid_upload_the_redundant_link_finishes_it() {
 
     let mut obc = redundant(&ipu).await;
     obc.set_next_sequence_count(next_seq);
-    // Either the IPU got part 8 (its reports arrive here) or it did not (resend it).
-    let resend_from = match obc.follow(in_flight, Duration::from_secs(2)).await {
-        Ok(v) => {
-            v.into_result().unwrap();
-            8
-        }
-        Err(ClientError::Timeout(_)) => 7,
+    // The client's rule (docs/service.md): TM still queued in the IPU follows the failover, so
+    // part 8's reports arrive here unless the IPU had already written them to the dead link. With
+    // no report, resend part 8: a 1,7 means it had not arrived; a 1,8 with a 13,16 means it had
+    // (a repeat drops the transfer), and the image goes again from its first part.
+    let confirmed = match obc.follow(in_flight, Duration::from_secs(2)).await {
+        Ok(v) => v.into_result().is_ok(),
+        Err(ClientError::Timeout(_)) => false,
         Err(e) => panic!("{e}"),
     };
-    for part in &parts[resend_from..] {
-        obc.execute(part, WAIT).await.unwrap().into_result().unwrap();
+    let restart = !confirmed
+        && obc
+            .execute(&parts[7], WAIT)
+            .await
+            .unwrap()
+            .into_result()
+            .is_err();
+    let rest = if restart { &parts[..] } else { &parts[8..] };
+    for part in rest {
+        obc.execute(part, WAIT)
+            .await
+            .unwrap()
+            .into_result()
+            .unwrap();
     }
-    let result = obc.process(ProcessRequest::clamb(6, sun_f32(sun))).await.unwrap();
+    let result = obc
+        .process(ProcessRequest::clamb(6, sun_f32(sun)))
+        .await
+        .unwrap();
     let TmReport::Clamb(report) = result.report else {
         panic!("{:?}", result.report)
     };
-    assert!((f64::from(report.centre[0]) - cx).abs() < 0.5, "{:?}", report.centre);
-    assert!((f64::from(report.centre[1]) - cy).abs() < 0.5, "{:?}", report.centre);
+    assert!(
+        (f64::from(report.centre[0]) - cx).abs() < 0.5,
+        "{:?}",
+        report.centre
+    );
+    assert!(
+        (f64::from(report.centre[1]) - cy).abs() < 0.5,
+        "{:?}",
+        report.centre
+    );
     ipu.shutdown();
     ipu.stopped().await;
 }
@@ -79,7 +106,12 @@ async fn nominal_link_lost_mid_processing_the_report_arrives_on_the_redundant_li
         .await
         .unwrap();
     obc.set_next_sequence_count(next_seq);
-    let v = obc.follow(request, WAIT).await.unwrap().into_result().unwrap();
+    let v = obc
+        .follow(request, WAIT)
+        .await
+        .unwrap()
+        .into_result()
+        .unwrap();
     assert!(
         v.reports
             .iter()
@@ -101,9 +133,7 @@ async fn eep_packets_are_discarded_and_reported() {
         .unwrap();
     let ping = TcBuilder::new(500, 1).build(&Telecommand::Ping).unwrap();
     let spw_packet = transport::ptp::wrap(0xFE, &ping);
-    raw.send_frame(Frame::ErrorEnd(Bytes::from(spw_packet)))
-        .await
-        .unwrap();
+    raw.send_frame(Frame::ErrorEnd(spw_packet)).await.unwrap();
     // The EEP event goes out on the active link (the nominal one carried the last valid TC).
     let event = obc
         .wait_for(WAIT, |tm| {
@@ -144,7 +174,10 @@ async fn a_framing_error_closes_only_that_link() {
     bad.send_raw(&[0x07, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0xAA])
         .await
         .unwrap();
-    assert!(matches!(bad.recv_frame().await, Ok(None) | Err(_)), "link closed");
+    assert!(
+        matches!(bad.recv_frame().await, Ok(None) | Err(_)),
+        "link closed"
+    );
     let event = obc
         .wait_for(WAIT, |tm| {
             matches!(tm.report, TmReport::Event(Event::FramingError { .. }))
@@ -169,7 +202,9 @@ async fn a_framing_error_closes_only_that_link() {
 #[tokio::test]
 async fn half_a_frame_then_silence_does_not_block_the_other_link() {
     let ipu = start_ipu().await;
-    let mut staller = tokio::net::TcpStream::connect(ipu.addrs.nominal).await.unwrap();
+    let mut staller = tokio::net::TcpStream::connect(ipu.addrs.nominal)
+        .await
+        .unwrap();
     staller.write_all(&[0x00, 0x00, 0, 0, 0]).await.unwrap();
     let mut obc = redundant(&ipu).await;
     for _ in 0..20 {
@@ -212,7 +247,9 @@ async fn a_client_that_does_not_read_is_dropped_and_its_tm_rerouted() {
         .unwrap();
     assert!(matches!(
         rerouted.report,
-        TmReport::AcceptanceSuccess { .. } | TmReport::ParameterReport(_) | TmReport::CompletionSuccess { .. }
+        TmReport::AcceptanceSuccess { .. }
+            | TmReport::ParameterReport(_)
+            | TmReport::CompletionSuccess { .. }
     ));
     // The IPU closed the stalled link: reading it ends.
     let mut sink = vec![0u8; 1 << 16];

@@ -27,40 +27,70 @@ struct Tally {
     clamb_reports: u32,
 }
 
-/// Sends `commands` with at most `WINDOW` outstanding and tallies every TM that comes back.
-async fn drive(obc: &mut IpuClient, commands: Vec<Telecommand>) -> (HashMap<RequestId, Tally>, Tally) {
+/// Sends the pings with at most `WINDOW` TCs outstanding, and the process requests one at a time
+/// among them (so the processing queue never fills: every image request must run), and tallies
+/// every TM that comes back.
+async fn drive(
+    obc: &mut IpuClient,
+    pings: usize,
+    processes: Vec<Telecommand>,
+) -> (HashMap<RequestId, Tally>, Tally) {
     let mut per_request: HashMap<RequestId, Tally> = HashMap::new();
     let mut answers = Tally::default();
-    let mut outstanding = 0usize;
-    let mut sent = 0usize;
-    let total = commands.len();
-    let mut commands = commands.into_iter();
-    let mut completed = 0usize;
+    let total = pings + processes.len();
+    let (mut pings_sent, mut completed, mut outstanding) = (0, 0, 0);
+    let mut processes = processes.into_iter().peekable();
+    let mut process_running: Option<RequestId> = None;
     while completed < total {
-        while outstanding < WINDOW && sent < total {
-            let request = obc.send(&commands.next().unwrap()).await.unwrap();
-            assert!(per_request.insert(request, Tally::default()).is_none(), "request IDs unique");
+        while outstanding < WINDOW {
+            let command = if process_running.is_none() && processes.peek().is_some() {
+                processes.next().unwrap()
+            } else if pings_sent < pings {
+                pings_sent += 1;
+                Telecommand::Ping
+            } else {
+                break;
+            };
+            let is_process = command != Telecommand::Ping;
+            let request = obc.send(&command).await.unwrap();
+            assert!(
+                per_request.insert(request, Tally::default()).is_none(),
+                "request IDs unique"
+            );
+            if is_process {
+                process_running = Some(request);
+            }
             outstanding += 1;
-            sent += 1;
         }
         let tm: ParsedTm = obc.wait_for(WAIT, |_| true).await.unwrap();
+        let mut finish = |request_id: RequestId| {
+            outstanding -= 1;
+            completed += 1;
+            if process_running == Some(request_id) {
+                process_running = None;
+            }
+        };
         match tm.report {
-            TmReport::AcceptanceSuccess { request_id } => per_request.get_mut(&request_id).unwrap().acceptances += 1,
-            TmReport::StartSuccess { request_id } => per_request.get_mut(&request_id).unwrap().starts += 1,
+            TmReport::AcceptanceSuccess { request_id } => {
+                per_request.get_mut(&request_id).unwrap().acceptances += 1
+            }
+            TmReport::StartSuccess { request_id } => {
+                per_request.get_mut(&request_id).unwrap().starts += 1
+            }
             TmReport::CompletionSuccess { request_id } => {
                 per_request.get_mut(&request_id).unwrap().completions += 1;
-                outstanding -= 1;
-                completed += 1;
+                finish(request_id);
             }
             TmReport::AcceptanceFailure { request_id, .. }
             | TmReport::StartFailure { request_id, .. }
             | TmReport::CompletionFailure { request_id, .. } => {
                 per_request.get_mut(&request_id).unwrap().failures += 1;
-                outstanding -= 1;
-                completed += 1;
+                finish(request_id);
             }
             TmReport::AliveReport => answers.alive += 1,
             TmReport::Clamb(_) => answers.clamb_reports += 1,
+            // Link events of the other client's connection are unsolicited and expected.
+            TmReport::Event(_) if tm.header.destination_id == 0 => {}
             ref other => panic!("unexpected TM under load: {other:?}"),
         }
     }
@@ -68,34 +98,32 @@ async fn drive(obc: &mut IpuClient, commands: Vec<Telecommand>) -> (HashMap<Requ
 }
 
 async fn run_link(mut obc: IpuClient, image_id: u16, sun: [f32; 3]) -> (usize, usize) {
-    let mut commands = Vec::new();
-    for i in 0..PINGS_PER_LINK {
-        commands.push(Telecommand::Ping);
-        if i % (PINGS_PER_LINK / REQUESTS_PER_LINK) == 0 {
-            commands.push(ProcessRequest::clamb(image_id, sun).telecommand());
-        }
-    }
-    let pings = commands.iter().filter(|c| **c == Telecommand::Ping).count();
-    let processes = commands.len() - pings;
-    assert_eq!((pings, processes), (PINGS_PER_LINK, REQUESTS_PER_LINK));
-    let (per_request, answers) = drive(&mut obc, commands).await;
-    let mut busy = 0;
+    let processes = vec![ProcessRequest::clamb(image_id, sun).telecommand(); REQUESTS_PER_LINK];
+    let (per_request, answers) = drive(&mut obc, PINGS_PER_LINK, processes).await;
+    assert_eq!(per_request.len(), PINGS_PER_LINK + REQUESTS_PER_LINK);
     for (request, t) in &per_request {
-        match (t.acceptances, t.completions, t.failures) {
-            (1, 1, 0) => {}
-            // A process request refused because the queue was full: one 1,2 and nothing else.
-            (0, 0, 1) => busy += 1,
-            other => panic!("request {request:?}: {other:?} {t:?}"),
-        }
+        assert_eq!(
+            (t.acceptances, t.completions, t.failures),
+            (1, 1, 0),
+            "request {request:?}: {t:?}"
+        );
     }
     assert_eq!(answers.alive as usize, PINGS_PER_LINK, "one 17,2 per ping");
     let done = answers.clamb_reports as usize;
-    // At most a few process requests are ever queued (they are spaced by pings), so none is busy.
-    assert_eq!(busy, 0, "no image request refused");
-    assert_eq!(done, REQUESTS_PER_LINK, "each image request ends with one 220,1");
-    // Nothing else is left for this client.
-    let rest = obc.collect_for(std::time::Duration::from_millis(300)).await.unwrap();
-    assert!(rest.is_empty(), "{rest:?}");
+    assert_eq!(
+        done, REQUESTS_PER_LINK,
+        "each image request ends with one 220,1"
+    );
+    // Nothing else is left for this client (only link events of the other one, unsolicited).
+    let rest = obc
+        .collect_for(std::time::Duration::from_millis(300))
+        .await
+        .unwrap();
+    assert!(
+        rest.iter()
+            .all(|tm| matches!(tm.report, TmReport::Event(_)) && tm.header.destination_id == 0),
+        "{rest:?}"
+    );
     obc.ping().await.unwrap();
     (PINGS_PER_LINK, done)
 }
@@ -111,10 +139,7 @@ async fn ten_thousand_pings_and_two_hundred_images_on_both_links() {
     let mut b = redundant(&ipu).await;
     a.upload_image(1, &image).await.unwrap();
     b.upload_image(2, &image).await.unwrap();
-    let (ra, rb) = tokio::join!(
-        run_link(a, 1, sun_f32(sun)),
-        run_link(b, 2, sun_f32(sun))
-    );
+    let (ra, rb) = tokio::join!(run_link(a, 1, sun_f32(sun)), run_link(b, 2, sun_f32(sun)));
     assert_eq!(ra.0 + rb.0, 10_000);
     assert_eq!(ra.1 + rb.1, 200);
     let mut after = nominal(&ipu).await;

@@ -24,14 +24,20 @@ async fn a_python_spacepackets_client_is_served() {
     let output = match output {
         Ok(o) => o,
         Err(e) => {
-            assert!(std::env::var_os("CI").is_none(), "python3 not runnable in CI: {e}");
+            assert!(
+                std::env::var_os("CI").is_none(),
+                "python3 not runnable in CI: {e}"
+            );
             eprintln!("NOTE: python3 not found ({e}); the service interop test did not run");
             return;
         }
     };
     if output.status.code() == Some(3) {
         let why = String::from_utf8_lossy(&output.stderr);
-        assert!(std::env::var_os("CI").is_none(), "Python module missing in CI: {why}");
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "Python module missing in CI: {why}"
+        );
         eprintln!("NOTE: {why}; pip install -r tests/python/requirements.txt to run this test");
         return;
     }
@@ -52,18 +58,30 @@ async fn a_python_spacepackets_client_is_served() {
     for part in result["upload"].as_array().unwrap() {
         assert_eq!(pairs(part), [(1, 1), (1, 7)]);
     }
-    assert_eq!(pairs(&result["process"]), [(1, 1), (1, 3), (220, 1), (1, 7)]);
+    assert_eq!(
+        pairs(&result["process"]),
+        [(1, 1), (1, 3), (220, 1), (1, 7)]
+    );
     let clamb = &result["clamb"];
     assert_eq!(clamb["image_id"], 21);
     let (cx, cy) = (
         clamb["centre"][0].as_f64().unwrap(),
         clamb["centre"][1].as_f64().unwrap(),
     );
-    assert!((cx - 83.25).abs() < 0.5 && (cy - 71.5).abs() < 0.5, "centre {cx}, {cy}");
-    assert!((clamb["radius"].as_f64().unwrap() - 40.0).abs() < 1.0);
+    assert!(
+        (cx - 83.25).abs() < 0.5 && (cy - 71.5).abs() < 0.5,
+        "centre {cx}, {cy}"
+    );
+    assert!(
+        (clamb["radius"].as_f64().unwrap() - 40.0).abs() < 1.0,
+        "{clamb}"
+    );
     let bad = result["bad_crc"].as_array().unwrap();
     assert_eq!(bad.len(), 1);
-    assert_eq!((bad[0][0].as_u64(), bad[0][1].as_u64(), bad[0][2].as_u64()), (Some(1), Some(2), Some(3)));
+    assert_eq!(
+        (bad[0][0].as_u64(), bad[0][1].as_u64(), bad[0][2].as_u64()),
+        (Some(1), Some(2), Some(3))
+    );
     ipu.shutdown();
     ipu.stopped().await;
 }

@@ -55,15 +55,26 @@ async fn uploaded_sphere_is_centred_and_matches_direct_processing() {
         "centre {:?} vs truth ({cx}, {cy})",
         report.centre
     );
-    assert!((f64::from(report.radius) - radius).abs() < 1.0, "radius {}", report.radius);
+    assert!(
+        (f64::from(report.radius) - radius).abs() < 1.0,
+        "radius {}",
+        report.radius
+    );
 
     // The same image through clamb-core directly, with the service's default configuration.
     let config = ClambConfig::default();
     let mut clamb = Clamb::new(&config, 1020, 1020).unwrap();
     let direct = clamb
-        .process(&image, Some(clamb_core::Vec3::new(sun[0], sun[1], sun[2])), &CancelToken::new())
+        .process(
+            &image,
+            Some(clamb_core::Vec3::new(sun[0], sun[1], sun[2])),
+            &CancelToken::new(),
+        )
         .unwrap();
-    assert_eq!(report.centre, [direct.centre_x as f32, direct.centre_y as f32]);
+    assert_eq!(
+        report.centre,
+        [direct.centre_x as f32, direct.centre_y as f32]
+    );
     assert_eq!(report.radius, direct.radius_px as f32);
     assert_eq!(report.coarse_radius, direct.coarse_radius_px as f32);
     assert_eq!(report.apparent_range_m, direct.range_m as f32);
@@ -93,12 +104,23 @@ async fn sixteen_bit_images_and_replacement_under_the_same_id() {
     .unwrap();
     obc.upload_image(9, &eight).await.unwrap();
     obc.upload_image(9, &sixteen).await.unwrap(); // replaces image 9
-    let result = obc.process(ProcessRequest::clamb(9, sun_f32(sun))).await.unwrap();
+    let result = obc
+        .process(ProcessRequest::clamb(9, sun_f32(sun)))
+        .await
+        .unwrap();
     let TmReport::Clamb(report) = result.report else {
         panic!("{:?}", result.report)
     };
-    assert!((report.centre[0] - 300.0).abs() < 0.5, "{:?}", report.centre);
-    assert!((report.centre[1] - 200.0).abs() < 0.5, "{:?}", report.centre);
+    assert!(
+        (report.centre[0] - 300.0).abs() < 0.5,
+        "{:?}",
+        report.centre
+    );
+    assert!(
+        (report.centre[1] - 200.0).abs() < 0.5,
+        "{:?}",
+        report.centre
+    );
     ipu.shutdown();
     ipu.stopped().await;
 }

@@ -370,15 +370,22 @@ impl IpuClient {
             .iter()
             .any(|tm| tm.report == TmReport::AliveReport)
         {
-            return Err(ClientError::MissingReport(MessageType::ARE_YOU_ALIVE_REPORT));
+            return Err(ClientError::MissingReport(
+                MessageType::ARE_YOU_ALIVE_REPORT,
+            ));
         }
         Ok(start.elapsed())
     }
 
     /// Uploads `image` as image record `image_id` through ST[13] (13,9 / 13,10 / 13,11), checking
     /// each part's completion before the next.
-    pub async fn upload_image(&mut self, image_id: u16, image: &GrayImage) -> Result<(), ClientError> {
-        self.upload_image_at(image_id, image, CucTime::new(0, 0)).await
+    pub async fn upload_image(
+        &mut self,
+        image_id: u16,
+        image: &GrayImage,
+    ) -> Result<(), ClientError> {
+        self.upload_image_at(image_id, image, CucTime::new(0, 0))
+            .await
     }
 
     /// As [`IpuClient::upload_image`], with the image's acquisition time.
@@ -398,7 +405,7 @@ impl IpuClient {
     pub async fn process(&mut self, request: ProcessRequest) -> Result<ProcessResult, ClientError> {
         let start = Instant::now();
         let verification = self
-            .execute(&request.command(), DEFAULT_TIMEOUT)
+            .execute(&request.telecommand(), DEFAULT_TIMEOUT)
             .await?
             .into_result()?;
         let round_trip = start.elapsed();
