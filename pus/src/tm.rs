@@ -46,9 +46,15 @@ pub mod validity {
     pub const FEW_FEATURES: u16 = 0x0080;
     /// The image was binned before processing.
     pub const BINNED: u16 = 0x0100;
+    /// No sun direction was given: the illumination was estimated from the image.
+    pub const SUN_ESTIMATED: u16 = 0x0200;
+    /// The quadratic radius fit had no maximum inside the scanned radii: the best sampled radius.
+    pub const RADIUS_FIT_FALLBACK: u16 = 0x0400;
+    /// Bodies touch in the image and were split by segmentation (centre of brightness).
+    pub const BODIES_MERGED: u16 = 0x0800;
 
     /// Every assigned bit with its name in `docs/icd.md`.
-    pub const ALL: [(u16, &str); 9] = [
+    pub const ALL: [(u16, &str); 12] = [
         (CENTRE_VALID, "CENTRE_VALID"),
         (RADIUS_VALID, "RADIUS_VALID"),
         (RANGE_VALID, "RANGE_VALID"),
@@ -58,6 +64,9 @@ pub mod validity {
         (OTHER_BODY_MASKED, "OTHER_BODY_MASKED"),
         (FEW_FEATURES, "FEW_FEATURES"),
         (BINNED, "BINNED"),
+        (SUN_ESTIMATED, "SUN_ESTIMATED"),
+        (RADIUS_FIT_FALLBACK, "RADIUS_FIT_FALLBACK"),
+        (BODIES_MERGED, "BODIES_MERGED"),
     ];
 }
 
