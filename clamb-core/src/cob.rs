@@ -354,6 +354,11 @@ impl CobProcessor {
         &self.config
     }
 
+    /// The image size this processor was made for (width, height).
+    pub fn size(&self) -> (usize, usize) {
+        (self.width, self.height)
+    }
+
     /// Finds the centre of `target` in `image`. `sun` is the unit vector from the target towards the
     /// Sun in the camera frame (None: no phase correction); `predicted` is the target's predicted
     /// pixel position, used to pick the body.

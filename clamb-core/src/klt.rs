@@ -282,6 +282,11 @@ impl KltTracker {
         &self.config
     }
 
+    /// The image size this processor was made for (width, height).
+    pub fn size(&self) -> (usize, usize) {
+        (self.width, self.height)
+    }
+
     /// Pyramid levels in use above the full image (the configured count, capped by image size).
     pub fn levels(&self) -> usize {
         self.sizes.len() - 1

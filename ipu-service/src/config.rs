@@ -7,7 +7,9 @@ use std::time::Duration;
 
 use serde::{Deserialize, Serialize};
 
+use clamb_core::cob::CobConfig;
 use clamb_core::config::ClambConfig;
+use clamb_core::klt::KltConfig;
 
 use crate::core::CoreConfig;
 
@@ -19,6 +21,10 @@ pub struct ServiceConfig {
     pub timing: TimingSettings,
     /// CLAMB settings; those that are PUS parameters are the parameters' initial values (ST[20]).
     pub clamb: ClambConfig,
+    /// Centre of brightness with masking.
+    pub cob: CobConfig,
+    /// KLT feature tracking.
+    pub klt: KltConfig,
 }
 
 /// ICD section 1.

@@ -50,7 +50,11 @@ impl RunningIpu {
 /// Binds the links and starts the IPU running the flight algorithms (`clamb-core`), with the PUS
 /// parameters initialised from `config.clamb`.
 pub async fn start_ipsw(config: &ServiceConfig) -> std::io::Result<RunningIpu> {
-    let processor = processing::IpswProcessor::new(config.clamb.clone());
+    let processor = processing::IpswProcessor::new(processing::AlgorithmSettings {
+        clamb: config.clamb.clone(),
+        cob: config.cob.clone(),
+        klt: config.klt.clone(),
+    });
     start(
         config,
         processor,

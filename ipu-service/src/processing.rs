@@ -3,8 +3,11 @@
 
 use std::sync::Arc;
 
-use clamb_core::clamb::{Clamb, ClambError};
+use clamb_core::clamb::{Clamb, ClambError, ClambReport, flags as clamb_flags};
+use clamb_core::cob::{CobConfig, CobError, CobFlags, CobProcessor, CobReport};
 use clamb_core::config::{BodyConfig, ClambConfig, DistortionConfig};
+use clamb_core::klt::{KltConfig, KltError, KltFlags, KltReport, KltTracker};
+use pus::tm::{KltFeature, MAX_KLT_FEATURES, validity};
 use clamb_core::{CancelToken, GrayImage, Vec3};
 use pus::ids::{Algorithm, Target};
 use pus::params::Parameters;
@@ -45,24 +48,41 @@ pub type ProcessOutcome = Result<TmReport, ProcessFailure>;
 /// Reason code of an algorithm failure when the parameters in force do not make a valid algorithm
 /// configuration (the algorithms' own reason codes are below 0x0100).
 pub const REASON_INVALID_CONFIGURATION: u16 = 0x0100;
-/// Reason code of a request for an algorithm this build does not run.
-pub const REASON_UNSUPPORTED_ALGORITHM: u16 = 0x0101;
+/// Reason code of a KLT request whose reference image has another size than the image.
+pub const REASON_IMAGE_SIZE_MISMATCH: u16 = 0x0102;
+/// Reason code of a KLT request on an image too small for the tracker's pyramid and window.
+pub const REASON_IMAGE_TOO_SMALL: u16 = 0x0103;
 
 /// The IP-SW entry point on the worker thread: runs the requested algorithm, keeping each
 /// algorithm's plans and buffers across requests while the geometry and settings stay the same.
 pub struct IpswProcessor {
-    base: ClambConfig,
+    settings: AlgorithmSettings,
     clamb: Option<Clamb>,
+    cob: Option<CobProcessor>,
+    klt: Option<KltTracker>,
+}
+
+/// The algorithms' settings that PUS parameters do not cover (CLAMB mode, scan size, limb
+/// settings, the centre-of-brightness segmentation, the KLT tracker), from the service configuration.
+#[derive(Debug, Clone, Default)]
+pub struct AlgorithmSettings {
+    pub clamb: ClambConfig,
+    pub cob: CobConfig,
+    pub klt: KltConfig,
 }
 
 impl IpswProcessor {
-    /// `base` holds the settings PUS parameters do not cover (mode, scan size, limb settings ...).
-    pub fn new(base: ClambConfig) -> Self {
-        Self { base, clamb: None }
+    pub fn new(settings: AlgorithmSettings) -> Self {
+        Self {
+            settings,
+            clamb: None,
+            cob: None,
+            klt: None,
+        }
     }
 
     fn run_clamb(&mut self, job: &ProcessJob, cancel: &CancelToken) -> ProcessOutcome {
-        let config = clamb_config(&self.base, &job.parameters, job.target);
+        let config = clamb_config(&self.settings.clamb, &job.parameters, job.target);
         let (width, height) = (job.image.width(), job.image.height());
         let planned = self
             .clamb
@@ -87,7 +107,7 @@ impl IpswProcessor {
             })?;
         Ok(TmReport::Clamb(pus::tm::ClambReport {
             image_id: job.image_id,
-            validity: report.flags,
+            validity: clamb_validity(&report, &config),
             centre: [report.centre_x as f32, report.centre_y as f32],
             radius: report.radius_px as f32,
             coarse_radius: report.coarse_radius_px as f32,
@@ -95,6 +115,170 @@ impl IpswProcessor {
             peak_correlation: report.peak_correlation as f32,
             processing_time_us: micros(report.elapsed),
         }))
+    }
+
+    fn run_cob(&mut self, job: &ProcessJob, cancel: &CancelToken) -> ProcessOutcome {
+        let mut config = self.settings.cob.clone();
+        let (width, height) = (job.image.width(), job.image.height());
+        config.focal_length_px = (width as f64 / 2.0)
+            / (f64::from(job.parameters.field_of_view_deg).to_radians() / 2.0).tan();
+        let planned = self
+            .cob
+            .as_ref()
+            .is_some_and(|c| c.config() == &config && c.size() == (width, height));
+        if !planned {
+            self.cob = None;
+            self.cob = Some(CobProcessor::new(width, height, config).map_err(cob_failure)?);
+        }
+        let cob = self.cob.as_mut().expect("planned above");
+        let target = match job.target {
+            Target::Didymos => clamb_core::Target::Didymos,
+            Target::Dimorphos => clamb_core::Target::Dimorphos,
+        };
+        let report = cob
+            .process(&job.image, job.sun, target, None, cancel)
+            .map_err(cob_failure)?;
+        Ok(TmReport::CentreOfBrightness(pus::tm::CobReport {
+            image_id: job.image_id,
+            validity: cob_validity(&report),
+            centre: [report.centre_x, report.centre_y],
+            lit_pixels: report.lit_pixels,
+            masked_pixels: report.masked_pixels,
+            processing_time_us: micros(report.elapsed),
+        }))
+    }
+
+    fn run_klt(&mut self, job: &ProcessJob, cancel: &CancelToken) -> ProcessOutcome {
+        let Some((reference_id, reference)) = &job.reference else {
+            // The dispatcher resolves the reference image before queuing a KLT request.
+            return Err(ProcessFailure::Algorithm {
+                reason: REASON_IMAGE_SIZE_MISMATCH,
+            });
+        };
+        let config = self.settings.klt.clone();
+        let (width, height) = (job.image.width(), job.image.height());
+        let planned = self
+            .klt
+            .as_ref()
+            .is_some_and(|k| k.config() == &config && k.size() == (width, height));
+        if !planned {
+            self.klt = None;
+            self.klt = Some(KltTracker::new(width, height, config).map_err(klt_failure)?);
+        }
+        let klt = self.klt.as_mut().expect("planned above");
+        let report = klt
+            .process(reference, &job.image, cancel)
+            .map_err(klt_failure)?;
+        Ok(TmReport::Klt(klt_report(job.image_id, *reference_id, &report)))
+    }
+}
+
+/// The ICD validity bits (docs/icd.md section 3.6) of a CLAMB result.
+fn clamb_validity(report: &ClambReport, config: &ClambConfig) -> u16 {
+    let has = |bit: u16| report.flags & bit != 0;
+    let mut v = 0;
+    let mut set = |on: bool, bit: u16| {
+        if on {
+            v |= bit;
+        }
+    };
+    let valid = report.valid();
+    let radius_fallback = has(clamb_flags::RADIUS_FIT_FALLBACK) || has(clamb_flags::RADIUS_CLAMPED);
+    set(valid, validity::CENTRE_VALID);
+    set(valid && !radius_fallback, validity::RADIUS_VALID);
+    set(valid && !has(clamb_flags::FEW_LIT_PIXELS), validity::RANGE_VALID);
+    let d = config.camera.distortion;
+    let distorted = [d.k1, d.k2, d.k3, d.p1, d.p2].iter().any(|&k| k != 0.0);
+    set(distorted && !has(clamb_flags::DISTORTION_FAILED), validity::DISTORTION_CORRECTED);
+    set(has(clamb_flags::BODY_AT_BORDER), validity::TARGET_AT_EDGE);
+    set(has(clamb_flags::LOW_PEAK), validity::LOW_CORRELATION);
+    set(config.binning > 1 || report.scan_binning > 1, validity::BINNED);
+    set(report.sun_estimated, validity::SUN_ESTIMATED);
+    set(radius_fallback, validity::RADIUS_FIT_FALLBACK);
+    v
+}
+
+/// The ICD validity bits of a centre-of-brightness result.
+fn cob_validity(report: &CobReport) -> u16 {
+    let f = report.flags;
+    let mut v = 0;
+    if f.contains(CobFlags::VALID) {
+        v |= validity::CENTRE_VALID;
+    }
+    if f.contains(CobFlags::TOUCHES_BORDER) {
+        v |= validity::TARGET_AT_EDGE;
+    }
+    if report.masked_pixels > 0 {
+        v |= validity::OTHER_BODY_MASKED;
+    }
+    if f.contains(CobFlags::BODIES_MERGED) {
+        v |= validity::BODIES_MERGED;
+    }
+    v
+}
+
+/// The 220,3 of a KLT result: at most [`MAX_KLT_FEATURES`] features fit one report.
+fn klt_report(image_id: u16, reference_image_id: u16, report: &KltReport<'_>) -> pus::tm::KltReport {
+    let features: Vec<KltFeature> = report
+        .features
+        .iter()
+        .take(MAX_KLT_FEATURES)
+        .map(|f| KltFeature {
+            x_ref: f.x_ref,
+            y_ref: f.y_ref,
+            x: f.x,
+            y: f.y,
+            quality: f.quality,
+        })
+        .collect();
+    let mut v = 0;
+    if report.flags.contains(KltFlags::VALID) {
+        v |= validity::CENTRE_VALID;
+    }
+    if report.flags.contains(KltFlags::FEWER_FEATURES)
+        || report.flags.contains(KltFlags::NO_FEATURES)
+        || features.len() < report.features.len()
+    {
+        v |= validity::FEW_FEATURES;
+    }
+    pus::tm::KltReport {
+        image_id,
+        reference_image_id,
+        validity: v,
+        features,
+        processing_time_us: micros(report.elapsed),
+    }
+}
+
+fn cob_failure(e: CobError) -> ProcessFailure {
+    match e {
+        CobError::Cancelled => ProcessFailure::Cancelled,
+        CobError::InvalidConfig(_) => ProcessFailure::Algorithm {
+            reason: REASON_INVALID_CONFIGURATION,
+        },
+        // The dispatcher checked the sun vector; a geometry mismatch cannot follow a fresh plan.
+        CobError::GeometryMismatch { .. }
+        | CobError::InvalidSunDirection(_)
+        | CobError::InvalidPrediction(..) => ProcessFailure::Algorithm {
+            reason: REASON_IMAGE_SIZE_MISMATCH,
+        },
+    }
+}
+
+fn klt_failure(e: KltError) -> ProcessFailure {
+    match e {
+        KltError::Cancelled => ProcessFailure::Cancelled,
+        KltError::InvalidConfig(_) => ProcessFailure::Algorithm {
+            reason: REASON_INVALID_CONFIGURATION,
+        },
+        KltError::ImageTooSmall { .. } => ProcessFailure::Algorithm {
+            reason: REASON_IMAGE_TOO_SMALL,
+        },
+        KltError::GeometryMismatch { .. } | KltError::SizeMismatch { .. } => {
+            ProcessFailure::Algorithm {
+                reason: REASON_IMAGE_SIZE_MISMATCH,
+            }
+        }
     }
 }
 
@@ -109,9 +293,8 @@ impl Processor for IpswProcessor {
         }
         match job.algorithm {
             Algorithm::Clamb => self.run_clamb(job, cancel),
-            Algorithm::CentreOfBrightness | Algorithm::Klt => Err(ProcessFailure::Algorithm {
-                reason: REASON_UNSUPPORTED_ALGORITHM,
-            }),
+            Algorithm::CentreOfBrightness => self.run_cob(job, cancel),
+            Algorithm::Klt => self.run_klt(job, cancel),
         }
     }
 }
