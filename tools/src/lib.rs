@@ -1,2 +1,3 @@
 //! The ground and test side of the HERA IPU: image I/O, scene generation, campaigns, the client library.
+pub mod cli;
 pub mod imageio;

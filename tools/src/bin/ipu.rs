@@ -1,4 +1,37 @@
-fn main() {
-    eprintln!("ipu: not yet wired");
-    std::process::exit(2);
+//! `ipu`: the ground and test CLI of the HERA IPU emulator (see `ipu --help`).
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+use ipu_tools::cli;
+
+#[derive(Debug, Parser)]
+#[command(
+    name = "ipu",
+    version,
+    about = "HERA IPU emulator: ground and test tools"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Run an image-processing algorithm offline on image files.
+    Process(cli::process::ProcessArgs),
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Process(args) => cli::process::run(&args),
+    };
+    match result {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("ipu: {e:#}");
+            ExitCode::from(2)
+        }
+    }
 }

@@ -1,0 +1,3 @@
+//! Subcommands of the `ipu` binary: each has its clap arguments and its `run` function here.
+
+pub mod process;
