@@ -161,16 +161,25 @@ fn load_calibration(args: &ProcessArgs, width: usize, height: usize) -> Result<C
     })
 }
 
-/// Runs `ipu process`.
+/// Runs `ipu process`, printing to stdout.
 pub fn run(args: &ProcessArgs) -> Result<ExitCode> {
+    let stdout = std::io::stdout();
+    let failures = run_to(args, &mut stdout.lock())?;
+    Ok(if failures == 0 {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    })
+}
+
+/// Runs `ipu process`, writing results to `out`; returns how many images gave no result.
+pub fn run_to(args: &ProcessArgs, out: &mut dyn Write) -> Result<usize> {
     let config = load_config(args)?;
     let algorithm = match args.algorithm {
         AlgorithmArg::Clamb => Algorithm::Clamb,
     };
     let mut planned: HashMap<(usize, usize), Clamb> = HashMap::new();
     let cancel = CancelToken::new();
-    let stdout = std::io::stdout();
-    let mut out = stdout.lock();
     let mut failures = 0;
     if !args.json {
         writeln!(
@@ -211,11 +220,7 @@ pub fn run(args: &ProcessArgs) -> Result<ExitCode> {
             }
         }
     }
-    Ok(if failures == 0 {
-        ExitCode::SUCCESS
-    } else {
-        ExitCode::from(1)
-    })
+    Ok(failures)
 }
 
 fn process_one(
@@ -297,6 +302,113 @@ fn report_row(path: &Path, r: &ClambReport) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::imageio::write_pgm;
+
+    fn args(images: Vec<PathBuf>) -> ProcessArgs {
+        ProcessArgs {
+            sun: Some(Vec3::new(0.0, 1.0, 0.0)),
+            algorithm: AlgorithmArg::Clamb,
+            config: None,
+            profile: None,
+            mode: None,
+            size: None,
+            bias: None,
+            gain: None,
+            bad_pixels: None,
+            json: true,
+            images,
+        }
+    }
+
+    /// A flat disc lit from +y (90 deg phase): brightness 200 * max(0, y - cy) / r.
+    fn half_lit_disc(size: usize, cx: f64, cy: f64, r: f64) -> GrayImage {
+        let mut px = vec![0u16; size * size];
+        for y in 0..size {
+            for x in 0..size {
+                let (dx, dy) = (x as f64 - cx, y as f64 - cy);
+                if dx * dx + dy * dy <= r * r && dy > 0.0 {
+                    px[y * size + x] = (200.0 * dy / r).round() as u16;
+                }
+            }
+        }
+        GrayImage::new(size, size, clamb_core::BitDepth::Eight, px).unwrap()
+    }
+
+    #[test]
+    fn json_lines_for_good_and_bad_files() {
+        let dir = tempfile::tempdir().unwrap();
+        let good = dir.path().join("good.pgm");
+        write_pgm(&good, &half_lit_disc(256, 120.0, 130.0, 50.0)).unwrap();
+        let blank = dir.path().join("blank.pgm");
+        write_pgm(
+            &blank,
+            &GrayImage::from_u8(256, 256, &vec![0; 256 * 256]).unwrap(),
+        )
+        .unwrap();
+        let missing = dir.path().join("missing.png");
+        let mut out = Vec::new();
+        let failures = run_to(&args(vec![good, blank, missing]), &mut out).unwrap();
+        assert_eq!(failures, 2);
+        let lines: Vec<serde_json::Value> = String::from_utf8(out)
+            .unwrap()
+            .lines()
+            .map(|l| serde_json::from_str(l).unwrap())
+            .collect();
+        assert_eq!(lines.len(), 3);
+        let first = &lines[0];
+        for key in [
+            "image",
+            "algorithm",
+            "valid",
+            "flags",
+            "centre_x",
+            "centre_y",
+            "radius_px",
+            "coarse_radius_px",
+            "range_m",
+            "peak_correlation",
+            "sun_estimated",
+            "elapsed_ms",
+        ] {
+            assert!(first.get(key).is_some(), "missing {key}");
+        }
+        assert_eq!(first["algorithm"], "clamb");
+        assert_eq!(first["sun_estimated"], false);
+        let (x, y) = (
+            first["centre_x"].as_f64().unwrap(),
+            first["centre_y"].as_f64().unwrap(),
+        );
+        assert!(
+            (x - 120.0).abs() < 1.0 && (y - 130.0).abs() < 1.0,
+            "({x}, {y})"
+        );
+        assert!(lines[1]["error"].as_str().unwrap().contains("blank"));
+        assert!(lines[2]["error"].is_string());
+    }
+
+    #[test]
+    fn raw_size_mismatch_is_an_error_and_profiles_load() {
+        let dir = tempfile::tempdir().unwrap();
+        let raw = dir.path().join("frame.raw");
+        fs::write(&raw, vec![0u8; 100]).unwrap();
+        let mut a = args(vec![raw]);
+        a.size = Some("20x20".parse().unwrap());
+        let mut out = Vec::new();
+        assert_eq!(run_to(&a, &mut out).unwrap(), 1);
+        let toml = dir.path().join("clamb.toml");
+        fs::write(&toml, "radius_count = 5\n[camera]\nfov_deg = 5.47\n").unwrap();
+        a.config = Some(toml);
+        a.profile = Some(ProfileArg::Flight);
+        a.mode = Some(ModeArg::Paper);
+        let c = load_config(&a).unwrap();
+        assert_eq!(
+            (c.binning, c.radius_count, c.mode),
+            (2, 5, ClambMode::Paper)
+        );
+        assert_eq!(c.camera.fov_deg, 5.47);
+        fs::write(a.config.as_ref().unwrap(), "radius_count = 1\n").unwrap();
+        assert!(load_config(&a).is_err());
+    }
 
     #[test]
     fn sun_argument_is_checked() {
