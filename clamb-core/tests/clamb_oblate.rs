@@ -245,8 +245,8 @@ fn oblate_body_both_chains() {
         "improved worst centre {}",
         improved.worst_centre
     );
-    assert!(improved.mean(improved.radius) < 2.0);
-    assert!(improved.mean(improved.range_pct) < 0.5);
+    assert!(improved.mean(improved.radius) < 1.0);
+    assert!(improved.mean(improved.range_pct) < 0.3);
     assert!(improved.mean(improved.along) < paper.mean(paper.along));
     assert!(improved.mean(improved.radius) < paper.mean(paper.radius));
     assert!(improved.mean(improved.range_pct) < paper.mean(paper.range_pct));
