@@ -7,11 +7,11 @@ use clamb_core::clamb::{Clamb, ClambError, ClambReport, flags as clamb_flags};
 use clamb_core::cob::{CobConfig, CobError, CobFlags, CobProcessor, CobReport};
 use clamb_core::config::{BodyConfig, ClambConfig, DistortionConfig};
 use clamb_core::klt::{KltConfig, KltError, KltFlags, KltReport, KltTracker};
-use pus::tm::{KltFeature, MAX_KLT_FEATURES, validity};
 use clamb_core::{CancelToken, GrayImage, Vec3};
 use pus::ids::{Algorithm, Target};
 use pus::params::Parameters;
 use pus::tm::TmReport;
+use pus::tm::{KltFeature, MAX_KLT_FEATURES, validity};
 
 use crate::worker::Processor;
 
@@ -169,7 +169,11 @@ impl IpswProcessor {
         let report = klt
             .process(reference, &job.image, cancel)
             .map_err(klt_failure)?;
-        Ok(TmReport::Klt(klt_report(job.image_id, *reference_id, &report)))
+        Ok(TmReport::Klt(klt_report(
+            job.image_id,
+            *reference_id,
+            &report,
+        )))
     }
 }
 
@@ -186,13 +190,22 @@ fn clamb_validity(report: &ClambReport, config: &ClambConfig) -> u16 {
     let radius_fallback = has(clamb_flags::RADIUS_FIT_FALLBACK) || has(clamb_flags::RADIUS_CLAMPED);
     set(valid, validity::CENTRE_VALID);
     set(valid && !radius_fallback, validity::RADIUS_VALID);
-    set(valid && !has(clamb_flags::FEW_LIT_PIXELS), validity::RANGE_VALID);
+    set(
+        valid && !has(clamb_flags::FEW_LIT_PIXELS),
+        validity::RANGE_VALID,
+    );
     let d = config.camera.distortion;
     let distorted = [d.k1, d.k2, d.k3, d.p1, d.p2].iter().any(|&k| k != 0.0);
-    set(distorted && !has(clamb_flags::DISTORTION_FAILED), validity::DISTORTION_CORRECTED);
+    set(
+        distorted && !has(clamb_flags::DISTORTION_FAILED),
+        validity::DISTORTION_CORRECTED,
+    );
     set(has(clamb_flags::BODY_AT_BORDER), validity::TARGET_AT_EDGE);
     set(has(clamb_flags::LOW_PEAK), validity::LOW_CORRELATION);
-    set(config.binning > 1 || report.scan_binning > 1, validity::BINNED);
+    set(
+        config.binning > 1 || report.scan_binning > 1,
+        validity::BINNED,
+    );
     set(report.sun_estimated, validity::SUN_ESTIMATED);
     set(radius_fallback, validity::RADIUS_FIT_FALLBACK);
     v
@@ -218,7 +231,11 @@ fn cob_validity(report: &CobReport) -> u16 {
 }
 
 /// The 220,3 of a KLT result: at most [`MAX_KLT_FEATURES`] features fit one report.
-fn klt_report(image_id: u16, reference_image_id: u16, report: &KltReport<'_>) -> pus::tm::KltReport {
+fn klt_report(
+    image_id: u16,
+    reference_image_id: u16,
+    report: &KltReport<'_>,
+) -> pus::tm::KltReport {
     let features: Vec<KltFeature> = report
         .features
         .iter()
