@@ -1,2 +1,4 @@
 //! The ground and test side of the HERA IPU: image I/O, scene generation, campaigns, the client library.
+pub mod campaign;
 pub mod imageio;
+pub mod scene;

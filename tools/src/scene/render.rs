@@ -1,0 +1,602 @@
+//! The renderer: the radiance factor (I/F) each camera pixel sees, with cast and self shadows.
+//!
+//! Method (independent of the CLAMB templates, which are analytic Lambert discs): the bodies are
+//! closed triangle meshes. A supersampled z-buffer is rasterised in undistorted pinhole coordinates
+//! (perspective-correct depth); each visible sample is then shaded by intersecting its exact pixel
+//! ray with the triangle that owns it, interpolating the vertex normals, and applying the
+//! reflectance law. Shadows come from one orthographic shadow map per receiving body, looked along
+//! the sun direction and holding every body's triangles, so Dimorphos shadows Didymos and back, and
+//! each body shadows itself; look-ups use a normal offset and 2 x 2 percentage-closer filtering.
+//! Finally every output pixel averages `s x s` sub-samples placed in the distorted pixel and mapped
+//! back through the inverse Brown-Conrady model, bilinearly interpolated in the z-buffer grid.
+
+use clamb_core::Vec3;
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+
+use super::camera::Camera;
+use super::frame::Mat3;
+use super::mesh::Mesh;
+use super::photometry::Reflectance;
+
+/// Rendering options.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RenderSettings {
+    /// Sub-samples per pixel side (1 to 4).
+    pub supersampling: usize,
+    pub reflectance: Reflectance,
+    /// Cast and self shadows (shadow maps); without them only `mu0 > 0` is tested.
+    pub shadows: bool,
+}
+
+impl Default for RenderSettings {
+    fn default() -> Self {
+        Self {
+            supersampling: 2,
+            reflectance: Reflectance::LunarLambert,
+            shadows: true,
+        }
+    }
+}
+
+/// A body placed in the camera frame.
+#[derive(Debug, Clone, Copy)]
+pub struct PlacedBody<'a> {
+    pub mesh: &'a Mesh,
+    /// Body frame to camera frame.
+    pub rotation: Mat3,
+    /// Centre of mass in the camera frame, m.
+    pub position: Vec3,
+    pub albedo: f64,
+}
+
+/// What one frame renders to.
+#[derive(Debug, Clone)]
+pub struct Radiance {
+    pub width: usize,
+    pub height: usize,
+    /// I/F per pixel, row-major.
+    pub values: Vec<f32>,
+    /// Per body (in the order given), the number of pixels where it is the nearest surface.
+    pub visible_px: Vec<f64>,
+}
+
+const NO_HIT: u32 = u32::MAX;
+const BAND: usize = 16;
+
+/// A triangle projected on a raster: 2-D vertices, a value interpolated linearly across it that the
+/// raster keeps the maximum of, and the owner's global triangle id.
+struct ScreenTriangle {
+    p: [[f64; 2]; 3],
+    key: [f64; 3],
+    id: u32,
+}
+
+/// A raster of the maximum key and the owning triangle per sample.
+struct Raster {
+    width: usize,
+    height: usize,
+    key: Vec<f32>,
+    id: Vec<u32>,
+}
+
+/// Rasterises triangles, sample centres at integer coordinates; parallel over bands of rows.
+fn rasterize(width: usize, height: usize, triangles: &[ScreenTriangle]) -> Raster {
+    let bands = height.div_ceil(BAND);
+    let mut bins: Vec<Vec<u32>> = vec![Vec::new(); bands];
+    for (k, t) in triangles.iter().enumerate() {
+        let ymin = t.p.iter().map(|p| p[1]).fold(f64::INFINITY, f64::min);
+        let ymax = t.p.iter().map(|p| p[1]).fold(f64::NEG_INFINITY, f64::max);
+        let (y0, y1) = (ymin.ceil().max(0.0), ymax.floor().min(height as f64 - 1.0));
+        if y0 > y1 {
+            continue;
+        }
+        for bin in &mut bins[y0 as usize / BAND..=y1 as usize / BAND] {
+            bin.push(k as u32);
+        }
+    }
+    let mut key = vec![f32::NEG_INFINITY; width * height];
+    let mut id = vec![NO_HIT; width * height];
+    key.par_chunks_mut(BAND * width)
+        .zip(id.par_chunks_mut(BAND * width))
+        .zip(bins.par_iter())
+        .enumerate()
+        .for_each(|(band, ((key, id), bin))| {
+            let row0 = band * BAND;
+            let rows = key.len() / width;
+            for &k in bin {
+                draw_triangle(&triangles[k as usize], width, row0, rows, key, id);
+            }
+        });
+    Raster {
+        width,
+        height,
+        key,
+        id,
+    }
+}
+
+fn draw_triangle(
+    t: &ScreenTriangle,
+    width: usize,
+    row0: usize,
+    rows: usize,
+    key: &mut [f32],
+    id: &mut [u32],
+) {
+    let [a, b, c] = t.p;
+    let area = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+    if area == 0.0 || !area.is_finite() {
+        return;
+    }
+    let xmin = a[0].min(b[0]).min(c[0]).ceil().max(0.0);
+    let xmax = a[0].max(b[0]).max(c[0]).floor().min(width as f64 - 1.0);
+    let ymin = a[1].min(b[1]).min(c[1]).ceil().max(row0 as f64);
+    let ymax = a[1]
+        .max(b[1])
+        .max(c[1])
+        .floor()
+        .min((row0 + rows) as f64 - 1.0);
+    if xmin > xmax || ymin > ymax {
+        return;
+    }
+    let inv = 1.0 / area;
+    let edge = |p: [f64; 2], q: [f64; 2], x: f64, y: f64| {
+        (q[0] - p[0]) * (y - p[1]) - (q[1] - p[1]) * (x - p[0])
+    };
+    for y in ymin as usize..=ymax as usize {
+        let yf = y as f64;
+        let line = (y - row0) * width;
+        for x in xmin as usize..=xmax as usize {
+            let xf = x as f64;
+            let w0 = edge(b, c, xf, yf) * inv;
+            let w1 = edge(c, a, xf, yf) * inv;
+            let w2 = edge(a, b, xf, yf) * inv;
+            if w0 < 0.0 || w1 < 0.0 || w2 < 0.0 {
+                continue;
+            }
+            let value = (w0 * t.key[0] + w1 * t.key[1] + w2 * t.key[2]) as f32;
+            let cell = line + x;
+            if value > key[cell] {
+                key[cell] = value;
+                id[cell] = t.id;
+            }
+        }
+    }
+}
+
+/// The bodies with their vertices and normals moved into the camera frame.
+struct CameraScene {
+    vertices: Vec<Vec<Vec3>>,
+    normals: Vec<Vec<Vec3>>,
+    /// Global id of each body's first triangle.
+    offsets: Vec<u32>,
+}
+
+impl CameraScene {
+    fn new(bodies: &[PlacedBody]) -> Self {
+        let mut offsets = Vec::new();
+        let mut total = 0u32;
+        for b in bodies {
+            offsets.push(total);
+            total += b.mesh.triangles.len() as u32;
+        }
+        let vertices = bodies
+            .iter()
+            .map(|b| {
+                b.mesh
+                    .vertices
+                    .par_iter()
+                    .map(|&v| b.rotation.apply(v) + b.position)
+                    .collect()
+            })
+            .collect();
+        let normals = bodies
+            .iter()
+            .map(|b| {
+                b.mesh
+                    .normals
+                    .iter()
+                    .map(|&n| b.rotation.apply(n))
+                    .collect()
+            })
+            .collect();
+        Self {
+            vertices,
+            normals,
+            offsets,
+        }
+    }
+
+    /// (body, local triangle) of a global id.
+    fn locate(&self, id: u32) -> (usize, usize) {
+        let body = self.offsets.partition_point(|&o| o <= id) - 1;
+        (body, (id - self.offsets[body]) as usize)
+    }
+
+    fn corners(&self, bodies: &[PlacedBody], body: usize, tri: usize) -> [Vec3; 3] {
+        bodies[body].mesh.triangles[tri].map(|i| self.vertices[body][i as usize])
+    }
+}
+
+/// The region of undistorted pixel space the z-buffer covers, and the map from output sub-samples
+/// into it. Depends only on the camera and the supersampling, so it is made once and reused.
+pub struct Renderer {
+    camera: Camera,
+    settings: RenderSettings,
+    /// Undistorted pixel coordinate of grid column/row 0's pixel.
+    origin: [i64; 2],
+    grid: [usize; 2],
+    /// Per output sub-sample, its position in grid coordinates (empty without distortion).
+    lookup: Vec<[f32; 2]>,
+}
+
+impl Renderer {
+    /// Panics if `settings.supersampling` is not in 1..=4 (validated by the scene configuration).
+    pub fn new(camera: Camera, settings: RenderSettings) -> Self {
+        let s = settings.supersampling;
+        assert!((1..=4).contains(&s), "supersampling {s} outside 1..=4");
+        let (w, h) = (camera.width as f64, camera.height as f64);
+        let (mut lo, mut hi) = ([-0.5f64, -0.5], [w - 0.5, h - 0.5]);
+        if !camera.distortion.is_identity() {
+            // The undistorted footprint of the image border (the distortion is smooth and small,
+            // so the border's image bounds the whole frame's).
+            let steps = 64;
+            for k in 0..=steps {
+                let t = k as f64 / steps as f64;
+                for p in [
+                    [t * w - 0.5, -0.5],
+                    [t * w - 0.5, h - 0.5],
+                    [-0.5, t * h - 0.5],
+                    [w - 0.5, t * h - 0.5],
+                ] {
+                    let u = camera.undistort_px(p);
+                    for i in 0..2 {
+                        lo[i] = lo[i].min(u[i]);
+                        hi[i] = hi[i].max(u[i]);
+                    }
+                }
+            }
+            // Never let a wild model blow the grid up beyond twice the frame.
+            lo = [lo[0].max(-w / 2.0), lo[1].max(-h / 2.0)];
+            hi = [hi[0].min(1.5 * w), hi[1].min(1.5 * h)];
+        }
+        let origin = [
+            (lo[0] + 0.5).floor() as i64 - 1,
+            (lo[1] + 0.5).floor() as i64 - 1,
+        ];
+        let grid = [
+            ((hi[0] + 0.5).ceil() as i64 + 1 - origin[0]) as usize * s,
+            ((hi[1] + 0.5).ceil() as i64 + 1 - origin[1]) as usize * s,
+        ];
+        let mut renderer = Self {
+            camera,
+            settings,
+            origin,
+            grid,
+            lookup: Vec::new(),
+        };
+        if !camera.distortion.is_identity() {
+            let sf = s as f64;
+            renderer.lookup = (0..camera.height * s)
+                .into_par_iter()
+                .flat_map_iter(|row| {
+                    let renderer = &renderer;
+                    (0..camera.width * s).map(move |col| {
+                        let q = [
+                            (col / s) as f64 - 0.5 + ((col % s) as f64 + 0.5) / sf,
+                            (row / s) as f64 - 0.5 + ((row % s) as f64 + 0.5) / sf,
+                        ];
+                        let g = renderer.to_grid(renderer.camera.undistort_px(q));
+                        [g[0] as f32, g[1] as f32]
+                    })
+                })
+                .collect();
+        }
+        renderer
+    }
+
+    pub fn camera(&self) -> &Camera {
+        &self.camera
+    }
+
+    pub fn settings(&self) -> &RenderSettings {
+        &self.settings
+    }
+
+    /// Undistorted pixel coordinates to z-buffer grid coordinates.
+    fn to_grid(&self, u: [f64; 2]) -> [f64; 2] {
+        let s = self.settings.supersampling as f64;
+        [
+            (u[0] - self.origin[0] as f64 + 0.5) * s - 0.5,
+            (u[1] - self.origin[1] as f64 + 0.5) * s - 0.5,
+        ]
+    }
+
+    /// Grid coordinates to undistorted pixel coordinates.
+    fn grid_to_pixel(&self, g: [f64; 2]) -> [f64; 2] {
+        let s = self.settings.supersampling as f64;
+        [
+            (g[0] + 0.5) / s - 0.5 + self.origin[0] as f64,
+            (g[1] + 0.5) / s - 0.5 + self.origin[1] as f64,
+        ]
+    }
+
+    /// Renders the bodies lit from `sun` (unit vector towards the Sun, camera frame).
+    pub fn render(&self, bodies: &[PlacedBody], sun: Vec3) -> Radiance {
+        let scene = CameraScene::new(bodies);
+        let cam = &self.camera;
+        // Camera pass: key = 1/z (linear in screen space), front faces only.
+        let mut screen = Vec::new();
+        for (b, body) in bodies.iter().enumerate() {
+            let verts = &scene.vertices[b];
+            for (k, t) in body.mesh.triangles.iter().enumerate() {
+                let [p0, p1, p2] = t.map(|i| verts[i as usize]);
+                if p0.z <= 1e-3 || p1.z <= 1e-3 || p2.z <= 1e-3 {
+                    continue;
+                }
+                if p0.dot((p1 - p0).cross(p2 - p0)) >= 0.0 {
+                    continue;
+                }
+                let project = |p: Vec3| {
+                    self.to_grid([
+                        cam.cx + cam.focal_px * p.x / p.z,
+                        cam.cy + cam.focal_px * p.y / p.z,
+                    ])
+                };
+                screen.push(ScreenTriangle {
+                    p: [project(p0), project(p1), project(p2)],
+                    key: [1.0 / p0.z, 1.0 / p1.z, 1.0 / p2.z],
+                    id: scene.offsets[b] + k as u32,
+                });
+            }
+        }
+        let zbuf = rasterize(self.grid[0], self.grid[1], &screen);
+        drop(screen);
+        let shadow_maps: Vec<Option<ShadowMap>> = bodies
+            .iter()
+            .enumerate()
+            .map(|(b, body)| {
+                (self.settings.shadows && body.position.z > 0.0).then(|| {
+                    // Texels about half a sub-sample at the body's distance, within limits.
+                    let footprint =
+                        body.position.norm() / (cam.focal_px * self.settings.supersampling as f64);
+                    ShadowMap::new(bodies, &scene, b, sun, footprint)
+                })
+            })
+            .collect();
+        // Shading pass.
+        let (gw, gh) = (zbuf.width, zbuf.height);
+        let mut shade = vec![0.0f32; gw * gh];
+        shade.par_chunks_mut(gw).enumerate().for_each(|(row, out)| {
+            for (col, value) in out.iter_mut().enumerate() {
+                let id = zbuf.id[row * gw + col];
+                if id == NO_HIT {
+                    continue;
+                }
+                let (b, tri) = scene.locate(id);
+                let u = self.grid_to_pixel([col as f64, row as f64]);
+                let ray = Vec3::new(
+                    (u[0] - cam.cx) / cam.focal_px,
+                    (u[1] - cam.cy) / cam.focal_px,
+                    1.0,
+                );
+                *value = self.shade_sample(bodies, &scene, &shadow_maps, b, tri, ray, sun);
+            }
+        });
+        // Pixel integration through the distortion.
+        let s = self.settings.supersampling;
+        let (w, h) = (cam.width, cam.height);
+        let inv = 1.0 / (s * s) as f32;
+        let rows: Vec<(Vec<f32>, Vec<f64>)> = (0..h)
+            .into_par_iter()
+            .map(|y| {
+                let mut line = vec![0.0f32; w];
+                let mut visible = vec![0.0f64; bodies.len()];
+                for (x, out) in line.iter_mut().enumerate() {
+                    let mut sum = 0.0f32;
+                    for sy in 0..s {
+                        for sx in 0..s {
+                            let (col, row) = (x * s + sx, y * s + sy);
+                            let g = if self.lookup.is_empty() {
+                                let off = [
+                                    (-self.origin[0]) as usize * s,
+                                    (-self.origin[1]) as usize * s,
+                                ];
+                                [(col + off[0]) as f32, (row + off[1]) as f32]
+                            } else {
+                                self.lookup[row * w * s + col]
+                            };
+                            sum += bilinear(&shade, gw, gh, g);
+                            let (nx, ny) = (g[0].round(), g[1].round());
+                            if nx >= 0.0 && ny >= 0.0 && (nx as usize) < gw && (ny as usize) < gh {
+                                let id = zbuf.id[ny as usize * gw + nx as usize];
+                                if id != NO_HIT {
+                                    visible[scene.locate(id).0] += inv as f64;
+                                }
+                            }
+                        }
+                    }
+                    *out = sum * inv;
+                }
+                (line, visible)
+            })
+            .collect();
+        let mut values = Vec::with_capacity(w * h);
+        let mut visible_px = vec![0.0; bodies.len()];
+        for (line, visible) in rows {
+            values.extend_from_slice(&line);
+            for (acc, v) in visible_px.iter_mut().zip(visible) {
+                *acc += v;
+            }
+        }
+        Radiance {
+            width: w,
+            height: h,
+            values,
+            visible_px,
+        }
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn shade_sample(
+        &self,
+        bodies: &[PlacedBody],
+        scene: &CameraScene,
+        shadow_maps: &[Option<ShadowMap>],
+        b: usize,
+        tri: usize,
+        ray: Vec3,
+        sun: Vec3,
+    ) -> f32 {
+        let [a, bb, c] = scene.corners(bodies, b, tri);
+        let ng = (bb - a).cross(c - a);
+        let denom = ng.dot(ray);
+        if denom == 0.0 {
+            return 0.0;
+        }
+        let hit = ray.scale(ng.dot(a) / denom);
+        // Barycentric weights of the hit (areas of the sub-triangles against the normal).
+        let area = ng.dot(ng);
+        let w0 = ng.dot((bb - hit).cross(c - hit)) / area;
+        let w1 = ng.dot((c - hit).cross(a - hit)) / area;
+        let w2 = 1.0 - w0 - w1;
+        let ids = bodies[b].mesh.triangles[tri];
+        let normals = &scene.normals[b];
+        let n = normals[ids[0] as usize].scale(w0)
+            + normals[ids[1] as usize].scale(w1)
+            + normals[ids[2] as usize].scale(w2);
+        let Some(n) = n.normalized() else {
+            return 0.0;
+        };
+        let Some(view) = (-hit).normalized() else {
+            return 0.0;
+        };
+        let mu0 = n.dot(sun);
+        let mu = n.dot(view).max(1e-3);
+        if mu0 <= 0.0 {
+            return 0.0;
+        }
+        let lit = match &shadow_maps[b] {
+            Some(map) => map.lit_fraction(hit, ng.normalized().unwrap_or(n), sun),
+            None => 1.0,
+        };
+        if lit <= 0.0 {
+            return 0.0;
+        }
+        let phase = sun.dot(view).clamp(-1.0, 1.0).acos();
+        (bodies[b].albedo * self.settings.reflectance.factor(mu0, mu, phase) * lit) as f32
+    }
+}
+
+fn bilinear(values: &[f32], w: usize, h: usize, g: [f32; 2]) -> f32 {
+    let (x0, y0) = (g[0].floor(), g[1].floor());
+    let (fx, fy) = (g[0] - x0, g[1] - y0);
+    let at = |x: f32, y: f32| {
+        if x < 0.0 || y < 0.0 || x as usize >= w || y as usize >= h {
+            0.0
+        } else {
+            values[y as usize * w + x as usize]
+        }
+    };
+    if fx == 0.0 && fy == 0.0 {
+        return at(x0, y0);
+    }
+    (1.0 - fy) * ((1.0 - fx) * at(x0, y0) + fx * at(x0 + 1.0, y0))
+        + fy * ((1.0 - fx) * at(x0, y0 + 1.0) + fx * at(x0 + 1.0, y0 + 1.0))
+}
+
+/// An orthographic depth map along the sun direction, covering one receiving body.
+struct ShadowMap {
+    centre: Vec3,
+    e1: Vec3,
+    e2: Vec3,
+    half: f64,
+    texel: f64,
+    raster: Raster,
+}
+
+impl ShadowMap {
+    const MAX_SIDE: usize = 4096;
+
+    fn new(
+        bodies: &[PlacedBody],
+        scene: &CameraScene,
+        receiver: usize,
+        sun: Vec3,
+        footprint: f64,
+    ) -> Self {
+        let helper = if sun.x.abs() < 0.9 {
+            Vec3::new(1.0, 0.0, 0.0)
+        } else {
+            Vec3::new(0.0, 1.0, 0.0)
+        };
+        let e1 = sun.cross(helper).normalized().unwrap_or(helper);
+        let e2 = sun.cross(e1);
+        let centre = bodies[receiver].position;
+        let half = bodies[receiver].mesh.bounding_radius * 1.05;
+        let side = ((2.0 * half / footprint.max(1e-6)).ceil() as usize).clamp(64, Self::MAX_SIDE);
+        let texel = 2.0 * half / side as f64;
+        let to_map = |p: Vec3| {
+            let d = p - centre;
+            [
+                (d.dot(e1) + half) / texel - 0.5,
+                (d.dot(e2) + half) / texel - 0.5,
+            ]
+        };
+        let mut triangles = Vec::new();
+        for (b, body) in bodies.iter().enumerate() {
+            // Bodies whose bounding disc misses this map's cannot shadow the receiver.
+            let d = body.position - centre;
+            let lateral = (d - sun.scale(d.dot(sun))).norm();
+            if lateral > half + body.mesh.bounding_radius {
+                continue;
+            }
+            let verts = &scene.vertices[b];
+            for (k, t) in body.mesh.triangles.iter().enumerate() {
+                let [p0, p1, p2] = t.map(|i| verts[i as usize]);
+                // Only the faces turned to the sun can be the first surface along a sun ray.
+                if sun.dot((p1 - p0).cross(p2 - p0)) <= 0.0 {
+                    continue;
+                }
+                triangles.push(ScreenTriangle {
+                    p: [to_map(p0), to_map(p1), to_map(p2)],
+                    key: [p0.dot(sun), p1.dot(sun), p2.dot(sun)].map(|k| k - centre.dot(sun)),
+                    id: scene.offsets[b] + k as u32,
+                });
+            }
+        }
+        let raster = rasterize(side, side, &triangles);
+        Self {
+            centre,
+            e1,
+            e2,
+            half,
+            texel,
+            raster,
+        }
+    }
+
+    /// The lit fraction (0 to 1) at `p` with geometric normal `n`.
+    fn lit_fraction(&self, p: Vec3, n: Vec3, sun: Vec3) -> f64 {
+        // Move off the surface by 1.5 texels along the normal, and allow a texel of depth slack,
+        // so that a surface does not shadow itself through rasterisation round-off.
+        let q = p + n.scale(1.5 * self.texel) - self.centre;
+        let depth = q.dot(sun) + self.texel;
+        let gx = (q.dot(self.e1) + self.half) / self.texel - 0.5;
+        let gy = (q.dot(self.e2) + self.half) / self.texel - 0.5;
+        let (x0, y0) = (gx.floor(), gy.floor());
+        let (fx, fy) = (gx - x0, gy - y0);
+        let side = self.raster.width as f64;
+        let lit_at = |x: f64, y: f64| -> f64 {
+            if x < 0.0 || y < 0.0 || x >= side || y >= side {
+                return 1.0;
+            }
+            let occluder = self.raster.key[y as usize * self.raster.width + x as usize] as f64;
+            if occluder > depth { 0.0 } else { 1.0 }
+        };
+        (1.0 - fy) * ((1.0 - fx) * lit_at(x0, y0) + fx * lit_at(x0 + 1.0, y0))
+            + fy * ((1.0 - fx) * lit_at(x0, y0 + 1.0) + fx * lit_at(x0 + 1.0, y0 + 1.0))
+    }
+}

@@ -1,0 +1,472 @@
+//! The Didymos system's motion and the observation geometries: the paper's close fly-by (section 6:
+//! range about 20 km down to 8.5 km, phase 90 deg down to about 70 deg, first frame off-centre), a
+//! 30 km hover (early characterisation phase) and a seeded Monte Carlo draw.
+//!
+//! Frames: the inertial system frame has its origin at Didymos' centre of mass (the barycentre's
+//! 11 m offset is neglected), z along Didymos' spin pole, which is also the pole of Dimorphos'
+//! circular, tidally locked orbit; the Sun is far away along a fixed unit vector.
+
+use clamb_core::Vec3;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use rand_distr::{Distribution, Normal};
+use serde::{Deserialize, Serialize};
+
+use super::SceneError;
+use super::camera::Camera;
+use super::frame::Mat3;
+
+/// Spin and orbit of the two bodies, and the Sun.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SystemConfig {
+    pub spin_period_h: f64,
+    pub orbit_radius_m: f64,
+    pub orbit_period_h: f64,
+    /// Didymos' rotation angle and Dimorphos' orbit angle at t = 0, deg.
+    pub spin_phase_deg: f64,
+    pub orbit_phase_deg: f64,
+    /// The Sun's elevation above the orbit plane, deg (its azimuth defines inertial +x).
+    pub sun_elevation_deg: f64,
+}
+
+impl Default for SystemConfig {
+    fn default() -> Self {
+        Self {
+            spin_period_h: 2.26,
+            orbit_radius_m: 1190.0,
+            orbit_period_h: 11.37,
+            spin_phase_deg: 0.0,
+            orbit_phase_deg: 150.0,
+            sun_elevation_deg: 8.0,
+        }
+    }
+}
+
+impl SystemConfig {
+    pub fn sun(&self) -> Vec3 {
+        let e = self.sun_elevation_deg.to_radians();
+        Vec3::new(e.cos(), 0.0, e.sin())
+    }
+
+    /// Didymos' body-to-inertial rotation at time `t` (s).
+    pub fn didymos_attitude(&self, t: f64) -> Mat3 {
+        Mat3::rot_z(
+            self.spin_phase_deg.to_radians()
+                + 2.0 * std::f64::consts::PI * t / (self.spin_period_h * 3600.0),
+        )
+    }
+
+    fn orbit_angle(&self, t: f64) -> f64 {
+        self.orbit_phase_deg.to_radians()
+            + 2.0 * std::f64::consts::PI * t / (self.orbit_period_h * 3600.0)
+    }
+
+    /// Dimorphos' centre of mass at time `t`, inertial, m.
+    pub fn dimorphos_position(&self, t: f64) -> Vec3 {
+        let (s, c) = self.orbit_angle(t).sin_cos();
+        Vec3::new(c, s, 0.0).scale(self.orbit_radius_m)
+    }
+
+    /// Dimorphos' body-to-inertial rotation: tidally locked, its long (x) axis towards Didymos.
+    pub fn dimorphos_attitude(&self, t: f64) -> Mat3 {
+        Mat3::rot_z(self.orbit_angle(t) + std::f64::consts::PI)
+    }
+
+    fn validate(&self) -> Result<(), SceneError> {
+        if [self.spin_period_h, self.orbit_radius_m, self.orbit_period_h]
+            .iter()
+            .all(|v| v.is_finite() && *v > 0.0)
+            && self.spin_phase_deg.is_finite()
+            && self.orbit_phase_deg.is_finite()
+            && (-90.0..=90.0).contains(&self.sun_elevation_deg)
+        {
+            Ok(())
+        } else {
+            Err(SceneError::Config(
+                "system: periods and orbit radius must be positive, sun elevation in -90..=90"
+                    .into(),
+            ))
+        }
+    }
+}
+
+/// The paper's close fly-by.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FlybyConfig {
+    pub frames: usize,
+    pub range_km: [f64; 2],
+    pub phase_deg: [f64; 2],
+    /// Seconds between frames.
+    pub interval_s: f64,
+    /// Tilt of the viewing plane out of the Sun-pole plane, deg.
+    pub view_tilt_deg: f64,
+    /// Direction of the Sun in the image, deg from +x towards +y.
+    pub sun_azimuth_deg: f64,
+    /// Where Didymos' centre appears on the first frame, px from the principal point.
+    pub initial_offset_px: [f64; 2],
+    /// Pointing jitter of the later frames, px RMS per axis.
+    pub jitter_px: f64,
+}
+
+impl Default for FlybyConfig {
+    fn default() -> Self {
+        Self {
+            frames: 100,
+            range_km: [20.0, 8.5],
+            phase_deg: [90.0, 70.0],
+            interval_s: 100.0,
+            view_tilt_deg: 20.0,
+            sun_azimuth_deg: 30.0,
+            initial_offset_px: [-240.0, 170.0],
+            jitter_px: 4.0,
+        }
+    }
+}
+
+/// Station keeping at a fixed range and phase.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HoverConfig {
+    pub frames: usize,
+    pub range_km: f64,
+    pub phase_deg: f64,
+    pub interval_s: f64,
+    pub view_tilt_deg: f64,
+    pub sun_azimuth_deg: f64,
+    pub jitter_px: f64,
+}
+
+impl Default for HoverConfig {
+    fn default() -> Self {
+        Self {
+            frames: 60,
+            range_km: 30.0,
+            phase_deg: 45.0,
+            interval_s: 600.0,
+            view_tilt_deg: 15.0,
+            sun_azimuth_deg: 30.0,
+            jitter_px: 3.0,
+        }
+    }
+}
+
+/// Independent random frames: geometry, illumination and camera errors drawn per frame.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MonteCarloConfig {
+    pub frames: usize,
+    /// Uniform ranges.
+    pub range_km: [f64; 2],
+    pub phase_deg: [f64; 2],
+    pub view_tilt_deg: [f64; 2],
+    /// Pointing error, px RMS per axis.
+    pub pointing_sigma_px: f64,
+    /// Relative focal-length error RMS, and radial distortion k1 RMS, of the true camera.
+    pub focal_error_sigma: f64,
+    pub k1_sigma: f64,
+}
+
+impl Default for MonteCarloConfig {
+    fn default() -> Self {
+        Self {
+            frames: 200,
+            range_km: [9.5, 30.0],
+            phase_deg: [20.0, 100.0],
+            view_tilt_deg: [-40.0, 40.0],
+            pointing_sigma_px: 50.0,
+            focal_error_sigma: 0.002,
+            k1_sigma: 0.0,
+        }
+    }
+}
+
+/// Which observation geometry to generate.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case", tag = "kind")]
+pub enum Trajectory {
+    Flyby(FlybyConfig),
+    Hover(HoverConfig),
+    MonteCarlo(MonteCarloConfig),
+}
+
+/// One frame's geometry.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FrameGeometry {
+    pub index: usize,
+    pub time_s: f64,
+    /// Camera position, inertial, m.
+    pub camera_position: Vec3,
+    /// Camera-to-inertial rotation (columns: camera x, y, z axes in the inertial frame).
+    pub attitude: Mat3,
+    /// The true camera of this frame (the nominal one unless Monte Carlo perturbs it).
+    pub camera: Camera,
+}
+
+/// Builds the attitude looking from `position` at the origin with the Sun at `sun_azimuth` in the
+/// image, then turned so the origin appears `offset` px from the principal point.
+fn pointing(position: Vec3, sun: Vec3, sun_azimuth: f64, offset: [f64; 2], focal: f64) -> Mat3 {
+    let z = (-position)
+        .normalized()
+        .expect("camera away from the origin");
+    // At zero phase the Sun is behind the camera and gives no image direction: use the pole,
+    // or any axis, instead.
+    let perpendicular = |v: Vec3| (v - z.scale(v.dot(z))).normalized();
+    let s_perp = perpendicular(sun)
+        .filter(|_| sun.cross(z).norm() > 1e-9)
+        .or_else(|| perpendicular(Vec3::new(0.0, 0.0, 1.0)))
+        .or_else(|| perpendicular(Vec3::new(1.0, 0.0, 0.0)))
+        .expect("two independent axes");
+    let t = z.cross(s_perp);
+    let (sa, ca) = sun_azimuth.sin_cos();
+    let x = s_perp.scale(ca) - t.scale(sa);
+    let y = z.cross(x);
+    let nominal = Mat3::from_columns(x, y, z);
+    let v = Vec3::new(offset[0] / focal, offset[1] / focal, 1.0)
+        .normalized()
+        .expect("finite offset");
+    nominal.mul(&Mat3::between(Vec3::new(0.0, 0.0, 1.0), v).transpose())
+}
+
+/// The viewing direction (from Didymos towards the camera) at phase `phase` from the Sun. With
+/// `tilt` zero it lies in the plane of the Sun and the equator (Dimorphos' orbit seen edge-on);
+/// `tilt` turns that plane about the Sun direction towards the pole.
+fn view_direction(sun: Vec3, phase: f64, tilt: f64) -> Vec3 {
+    let pole = Vec3::new(0.0, 0.0, 1.0);
+    let w0 = (pole - sun.scale(pole.dot(sun)))
+        .normalized()
+        .expect("sun elevation below 90 deg");
+    let w = Mat3::axis_angle(sun, tilt).apply(w0);
+    sun.scale(phase.cos()) + w.cross(sun).scale(phase.sin())
+}
+
+impl Trajectory {
+    pub fn frames(&self) -> usize {
+        match self {
+            Trajectory::Flyby(c) => c.frames,
+            Trajectory::Hover(c) => c.frames,
+            Trajectory::MonteCarlo(c) => c.frames,
+        }
+    }
+
+    pub fn validate(&self) -> Result<(), SceneError> {
+        let bad = |what: &str| Err(SceneError::Config(format!("trajectory: {what}")));
+        let ok_range = |r: f64| r.is_finite() && r > 1.0;
+        let ok_phase = |p: f64| (0.0..=170.0).contains(&p);
+        let ok_step = |v: f64| v.is_finite() && v >= 0.0;
+        if !(1..=1_000_000).contains(&self.frames()) {
+            return bad("frames must be in 1..=1000000");
+        }
+        match self {
+            Trajectory::Flyby(c) => {
+                let ok = c.range_km.iter().all(|&r| ok_range(r))
+                    && c.phase_deg.iter().all(|&p| ok_phase(p))
+                    && ok_step(c.interval_s)
+                    && ok_step(c.jitter_px)
+                    && c.initial_offset_px.iter().all(|v| v.is_finite());
+                if !ok {
+                    return bad("fly-by ranges > 1 km, phases in 0..=170 deg, finite offsets");
+                }
+            }
+            Trajectory::Hover(c) => {
+                let ok = ok_range(c.range_km)
+                    && ok_phase(c.phase_deg)
+                    && ok_step(c.interval_s)
+                    && ok_step(c.jitter_px);
+                if !ok {
+                    return bad("hover range > 1 km, phase in 0..=170 deg");
+                }
+            }
+            Trajectory::MonteCarlo(c) => {
+                if !c.range_km.iter().all(|&r| ok_range(r))
+                    || c.range_km[0] > c.range_km[1]
+                    || !c.phase_deg.iter().all(|&p| ok_phase(p))
+                    || c.phase_deg[0] > c.phase_deg[1]
+                    || c.view_tilt_deg[0] > c.view_tilt_deg[1]
+                    || !(c.pointing_sigma_px >= 0.0 && c.pointing_sigma_px.is_finite())
+                    || !(0.0..0.1).contains(&c.focal_error_sigma)
+                    || !(0.0..1.0).contains(&c.k1_sigma)
+                {
+                    return bad("Monte Carlo intervals must be ordered, ranges > 1 km, \
+                                phases in 0..=170 deg, error sigmas small and non-negative");
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// The geometry of every frame, deterministic for a seed.
+    pub fn geometries(
+        &self,
+        system: &SystemConfig,
+        camera: &Camera,
+        seed: u64,
+    ) -> Result<Vec<FrameGeometry>, SceneError> {
+        self.validate()?;
+        system.validate()?;
+        let sun = system.sun();
+        let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x5eed_f0e0_e7e7);
+        let mut gauss = |sigma: f64| {
+            if sigma > 0.0 {
+                Normal::new(0.0, sigma)
+                    .expect("positive sigma")
+                    .sample(&mut rng)
+            } else {
+                0.0
+            }
+        };
+        let n = self.frames();
+        let mut frames = Vec::with_capacity(n);
+        match self {
+            Trajectory::Flyby(c) => {
+                for i in 0..n {
+                    let u = if n > 1 {
+                        i as f64 / (n - 1) as f64
+                    } else {
+                        0.0
+                    };
+                    let range = 1e3 * (c.range_km[0] + u * (c.range_km[1] - c.range_km[0]));
+                    let phase =
+                        (c.phase_deg[0] + u * (c.phase_deg[1] - c.phase_deg[0])).to_radians();
+                    let position =
+                        view_direction(sun, phase, c.view_tilt_deg.to_radians()).scale(range);
+                    let offset = if i == 0 {
+                        c.initial_offset_px
+                    } else {
+                        [gauss(c.jitter_px), gauss(c.jitter_px)]
+                    };
+                    frames.push(FrameGeometry {
+                        index: i,
+                        time_s: i as f64 * c.interval_s,
+                        camera_position: position,
+                        attitude: pointing(
+                            position,
+                            sun,
+                            c.sun_azimuth_deg.to_radians(),
+                            offset,
+                            camera.focal_px,
+                        ),
+                        camera: *camera,
+                    });
+                }
+            }
+            Trajectory::Hover(c) => {
+                let position =
+                    view_direction(sun, c.phase_deg.to_radians(), c.view_tilt_deg.to_radians())
+                        .scale(c.range_km * 1e3);
+                for i in 0..n {
+                    let offset = [gauss(c.jitter_px), gauss(c.jitter_px)];
+                    frames.push(FrameGeometry {
+                        index: i,
+                        time_s: i as f64 * c.interval_s,
+                        camera_position: position,
+                        attitude: pointing(
+                            position,
+                            sun,
+                            c.sun_azimuth_deg.to_radians(),
+                            offset,
+                            camera.focal_px,
+                        ),
+                        camera: *camera,
+                    });
+                }
+            }
+            Trajectory::MonteCarlo(c) => {
+                let period = system.orbit_period_h * 3600.0;
+                for i in 0..n {
+                    let range = 1e3 * rng.gen_range(c.range_km[0]..=c.range_km[1]);
+                    let phase = rng.gen_range(c.phase_deg[0]..=c.phase_deg[1]).to_radians();
+                    let tilt = rng
+                        .gen_range(c.view_tilt_deg[0]..=c.view_tilt_deg[1])
+                        .to_radians();
+                    let azimuth = rng.gen_range(0.0..std::f64::consts::TAU);
+                    let time = rng.gen_range(0.0..period);
+                    let position = view_direction(sun, phase, tilt).scale(range);
+                    let normal = |rng: &mut ChaCha8Rng, sigma: f64| {
+                        if sigma > 0.0 {
+                            Normal::new(0.0, sigma).expect("positive sigma").sample(rng)
+                        } else {
+                            0.0
+                        }
+                    };
+                    let offset = [
+                        normal(&mut rng, c.pointing_sigma_px),
+                        normal(&mut rng, c.pointing_sigma_px),
+                    ];
+                    let mut true_camera = *camera;
+                    true_camera.focal_px *= 1.0 + normal(&mut rng, c.focal_error_sigma);
+                    true_camera.distortion.k1 += normal(&mut rng, c.k1_sigma);
+                    frames.push(FrameGeometry {
+                        index: i,
+                        time_s: time,
+                        camera_position: position,
+                        attitude: pointing(position, sun, azimuth, offset, true_camera.focal_px),
+                        camera: true_camera,
+                    });
+                }
+            }
+        }
+        Ok(frames)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn flyby_range_phase_and_first_frame_offset() {
+        let system = SystemConfig::default();
+        let camera = Camera::afc();
+        let flyby = Trajectory::Flyby(FlybyConfig::default());
+        let frames = flyby.geometries(&system, &camera, 1).unwrap();
+        assert_eq!(frames.len(), 100);
+        let sun = system.sun();
+        for (f, (range, phase)) in [(0, (20e3, 90.0)), (99, (8.5e3, 70.0))] {
+            let p = frames[f].camera_position;
+            assert!((p.norm() - range).abs() < 1e-6);
+            let alpha = p.normalized().unwrap().dot(sun).acos().to_degrees();
+            assert!((alpha - phase).abs() < 1e-9, "{alpha}");
+        }
+        // Didymos' centre on the first frame lands at the configured offset.
+        let g = &frames[0];
+        let c = g.attitude.transpose().apply(-g.camera_position);
+        let px = camera.project(c).unwrap();
+        assert!((px[0] - (509.5 - 240.0)).abs() < 1e-9 && (px[1] - (509.5 + 170.0)).abs() < 1e-9);
+        // The Sun appears at +30 deg in the image of the nominal attitude; the 1.5 deg pointing
+        // offset of the first frame turns it by a few hundredths of a degree.
+        let nominal = pointing(g.camera_position, sun, 30f64.to_radians(), [0.0; 2], 1e4);
+        let s = nominal.transpose().apply(sun);
+        assert!((s.y.atan2(s.x).to_degrees() - 30.0).abs() < 1e-9);
+        let s = g.attitude.transpose().apply(sun);
+        assert!((s.y.atan2(s.x).to_degrees() - 30.0).abs() < 0.05);
+    }
+
+    #[test]
+    fn attitude_is_a_proper_rotation() {
+        let m = pointing(
+            Vec3::new(1e4, 2e3, -3e3),
+            Vec3::new(1.0, 0.0, 0.0),
+            0.7,
+            [30.0, -50.0],
+            10_000.0,
+        );
+        let (x, y, z) = (m.column(0), m.column(1), m.column(2));
+        assert!((x.cross(y) - z).norm() < 1e-12 && (x.norm() - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn monte_carlo_is_deterministic_for_a_seed() {
+        let system = SystemConfig::default();
+        let mc = Trajectory::MonteCarlo(MonteCarloConfig {
+            frames: 5,
+            ..Default::default()
+        });
+        let a = mc.geometries(&system, &Camera::afc(), 3).unwrap();
+        let b = mc.geometries(&system, &Camera::afc(), 3).unwrap();
+        let c = mc.geometries(&system, &Camera::afc(), 4).unwrap();
+        assert_eq!(a, b);
+        assert_ne!(a, c);
+    }
+}
