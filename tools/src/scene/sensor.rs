@@ -181,7 +181,8 @@ impl Calibration {
     }
 
     /// Writes `bias.f32`, `gain.f32` (row-major float32 little-endian), `calibration.json` (their
-    /// header) and `bad_pixels.csv` (`x,y` lines) into `dir`.
+    /// header) and `bad_pixels.csv` (`x,y` lines after a `#` comment)
+    /// into `dir`: the formats `clamb_core::calibration` reads.
     pub fn write(&self, dir: &Path) -> Result<(), SceneError> {
         let write = |name: &str, bytes: &[u8]| {
             let path = dir.join(name);
@@ -210,7 +211,7 @@ impl Calibration {
                 .as_bytes(),
         )?;
         let mut csv = Vec::new();
-        writeln!(csv, "x,y").expect("writing to memory");
+        writeln!(csv, "# x,y (column, row) of hot and cold pixels").expect("writing to memory");
         for p in &self.bad_pixels {
             writeln!(csv, "{},{}", p.x, p.y).expect("writing to memory");
         }

@@ -1,0 +1,290 @@
+//! The paper's performance figures (section 6, Tables 1-3) from per-frame records: mean absolute
+//! error and standard deviation of the absolute error (sample, n - 1, as MATLAB's `std`), in pixels
+//! and in metres at the target (pixel error x range / focal length), range also relative; plus the
+//! centre error along and across the image sun direction, failures, flags and run time.
+
+use std::collections::BTreeMap;
+
+use serde::{Deserialize, Serialize};
+
+use super::FrameRecord;
+
+/// Statistics of one error series.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+pub struct ErrorStats {
+    /// Mean of |e|.
+    pub mean_abs: f64,
+    /// Sample standard deviation of |e|.
+    pub std_abs: f64,
+    /// Mean of e (the bias).
+    pub mean: f64,
+    /// Largest |e|.
+    pub max_abs: f64,
+    pub count: usize,
+}
+
+impl ErrorStats {
+    pub fn of(errors: &[f64]) -> Self {
+        let n = errors.len();
+        if n == 0 {
+            return Self {
+                mean_abs: f64::NAN,
+                std_abs: f64::NAN,
+                mean: f64::NAN,
+                max_abs: f64::NAN,
+                count: 0,
+            };
+        }
+        let nf = n as f64;
+        let mean_abs = errors.iter().map(|e| e.abs()).sum::<f64>() / nf;
+        let mean = errors.iter().sum::<f64>() / nf;
+        let std_abs = if n > 1 {
+            (errors
+                .iter()
+                .map(|e| (e.abs() - mean_abs).powi(2))
+                .sum::<f64>()
+                / (nf - 1.0))
+                .sqrt()
+        } else {
+            0.0
+        };
+        let max_abs = errors.iter().map(|e| e.abs()).fold(0.0, f64::max);
+        Self {
+            mean_abs,
+            std_abs,
+            mean,
+            max_abs,
+            count: n,
+        }
+    }
+}
+
+/// A centre-error component in pixels and in metres at the target.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+pub struct PxM {
+    pub px: ErrorStats,
+    pub m: ErrorStats,
+}
+
+/// Range accuracy (Table 1).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+pub struct RangeStats {
+    pub m: ErrorStats,
+    /// Mean of |e| / true range, percent.
+    pub relative_mean_percent: f64,
+}
+
+/// Run time per frame.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+pub struct TimeStats {
+    pub mean_s: f64,
+    pub max_s: f64,
+}
+
+/// Everything `metrics.json` holds.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Metrics {
+    pub algorithm: String,
+    pub frames: usize,
+    /// Frames with an estimate.
+    pub succeeded: usize,
+    /// Frames where the estimator returned an error.
+    pub failed: usize,
+    /// How many successful frames raised each flag bit.
+    pub flag_counts: BTreeMap<u32, usize>,
+    /// Table 1.
+    pub range: RangeStats,
+    /// Table 2.
+    pub centre_x: PxM,
+    pub centre_y: PxM,
+    /// Centre error projected on the image sun direction (positive sunwards) and across it.
+    pub centre_along_sun: PxM,
+    pub centre_across_sun: PxM,
+    /// Table 3.
+    pub radius_px: ErrorStats,
+    /// The coarse (lit-area) radius the range comes from.
+    pub coarse_radius_px: ErrorStats,
+    pub time: TimeStats,
+}
+
+impl Metrics {
+    /// Computes the metrics over the successful records.
+    pub fn compute(algorithm: &str, records: &[FrameRecord]) -> Self {
+        let ok: Vec<&FrameRecord> = records.iter().filter(|r| r.estimate.is_some()).collect();
+        let mut ex = Vec::new();
+        let mut ey = Vec::new();
+        let mut ex_m = Vec::new();
+        let mut ey_m = Vec::new();
+        let mut along = Vec::new();
+        let mut across = Vec::new();
+        let mut along_m = Vec::new();
+        let mut across_m = Vec::new();
+        let mut range = Vec::new();
+        let mut range_rel = Vec::new();
+        let mut radius = Vec::new();
+        let mut coarse = Vec::new();
+        let mut flag_counts = BTreeMap::new();
+        for r in &ok {
+            let e = r.estimate.as_ref().expect("filtered");
+            let (dx, dy) = (
+                e.centre_px[0] - r.true_centre_px[0],
+                e.centre_px[1] - r.true_centre_px[1],
+            );
+            let gsd = r.true_range_m / r.focal_px;
+            let az = r.sun_image_azimuth_deg.to_radians();
+            let a = dx * az.cos() + dy * az.sin();
+            let c = -dx * az.sin() + dy * az.cos();
+            ex.push(dx);
+            ey.push(dy);
+            ex_m.push(dx * gsd);
+            ey_m.push(dy * gsd);
+            along.push(a);
+            across.push(c);
+            along_m.push(a * gsd);
+            across_m.push(c * gsd);
+            range.push(e.range_m - r.true_range_m);
+            range_rel.push(100.0 * (e.range_m - r.true_range_m).abs() / r.true_range_m);
+            radius.push(e.radius_px - r.true_radius_px);
+            coarse.push(e.coarse_radius_px - r.true_radius_px);
+            for bit in 0..32 {
+                if e.flags & (1 << bit) != 0 {
+                    *flag_counts.entry(bit).or_insert(0) += 1;
+                }
+            }
+        }
+        let times: Vec<f64> = records.iter().map(|r| r.elapsed_s).collect();
+        let relative_mean_percent = if range_rel.is_empty() {
+            f64::NAN
+        } else {
+            range_rel.iter().sum::<f64>() / range_rel.len() as f64
+        };
+        Self {
+            algorithm: algorithm.to_string(),
+            frames: records.len(),
+            succeeded: ok.len(),
+            failed: records.len() - ok.len(),
+            flag_counts,
+            range: RangeStats {
+                m: ErrorStats::of(&range),
+                relative_mean_percent,
+            },
+            centre_x: PxM {
+                px: ErrorStats::of(&ex),
+                m: ErrorStats::of(&ex_m),
+            },
+            centre_y: PxM {
+                px: ErrorStats::of(&ey),
+                m: ErrorStats::of(&ey_m),
+            },
+            centre_along_sun: PxM {
+                px: ErrorStats::of(&along),
+                m: ErrorStats::of(&along_m),
+            },
+            centre_across_sun: PxM {
+                px: ErrorStats::of(&across),
+                m: ErrorStats::of(&across_m),
+            },
+            radius_px: ErrorStats::of(&radius),
+            coarse_radius_px: ErrorStats::of(&coarse),
+            time: TimeStats {
+                mean_s: if times.is_empty() {
+                    f64::NAN
+                } else {
+                    times.iter().sum::<f64>() / times.len() as f64
+                },
+                max_s: times.iter().copied().fold(0.0, f64::max),
+            },
+        }
+    }
+
+    /// The paper's three tables, ours beside the paper's values.
+    pub fn tables(&self) -> String {
+        let mut s = String::new();
+        let line = |s: &mut String, t: String| {
+            s.push_str(&t);
+            s.push('\n');
+        };
+        line(
+            &mut s,
+            format!(
+                "{}: {} frames, {} estimated, {} failed",
+                self.algorithm, self.frames, self.succeeded, self.failed
+            ),
+        );
+        line(&mut s, String::new());
+        line(
+            &mut s,
+            "Table 1: apparent range estimation performance".into(),
+        );
+        line(
+            &mut s,
+            "| | Range absolute mean error [m] | Range absolute error STD [m] | Range relative mean error [%] |".into(),
+        );
+        line(&mut s, "| --- | --- | --- | --- |".into());
+        line(
+            &mut s,
+            format!(
+                "| this run | {:.1} | {:.1} | {:.2} |",
+                self.range.m.mean_abs, self.range.m.std_abs, self.range.relative_mean_percent
+            ),
+        );
+        line(&mut s, "| paper | 427.6 | 305.1 | 2.9 |".into());
+        line(&mut s, String::new());
+        line(&mut s, "Table 2: centre estimation performance".into());
+        line(
+            &mut s,
+            "| Axis | Centre absolute mean error [pix] / [m] | Centre absolute error STD [pix] / [m] | paper mean [pix] / [m] | paper STD [pix] / [m] |".into(),
+        );
+        line(&mut s, "| --- | --- | --- | --- | --- |".into());
+        for (axis, c, paper) in [
+            ("x", &self.centre_x, "13.4 / 18 | 9.9 / 13.5"),
+            ("y", &self.centre_y, "7.6 / 9.5 | 7.3 / 7.6"),
+            ("along sun", &self.centre_along_sun, "- | -"),
+            ("across sun", &self.centre_across_sun, "- | -"),
+        ] {
+            line(
+                &mut s,
+                format!(
+                    "| {axis} | {:.2} / {:.2} | {:.2} / {:.2} | {paper} |",
+                    c.px.mean_abs, c.m.mean_abs, c.px.std_abs, c.m.std_abs
+                ),
+            );
+        }
+        line(&mut s, String::new());
+        line(&mut s, "Table 3: radius estimation performance".into());
+        line(
+            &mut s,
+            "| | Radius absolute mean error [pix] | Radius absolute error STD [pix] |".into(),
+        );
+        line(&mut s, "| --- | --- | --- |".into());
+        line(
+            &mut s,
+            format!(
+                "| this run | {:.2} | {:.2} |",
+                self.radius_px.mean_abs, self.radius_px.std_abs
+            ),
+        );
+        line(&mut s, "| paper | 24.83 | 14.33 |".into());
+        line(&mut s, String::new());
+        line(
+            &mut s,
+            format!(
+                "Bias: along-sun {:+.2} px, radius {:+.2} px, coarse radius {:+.2} px; run time mean {:.3} s, max {:.3} s per frame",
+                self.centre_along_sun.px.mean,
+                self.radius_px.mean,
+                self.coarse_radius_px.mean,
+                self.time.mean_s,
+                self.time.max_s
+            ),
+        );
+        if !self.flag_counts.is_empty() {
+            let flags: Vec<String> = self
+                .flag_counts
+                .iter()
+                .map(|(bit, n)| format!("bit {bit}: {n}"))
+                .collect();
+            line(&mut s, format!("Flags raised: {}", flags.join(", ")));
+        }
+        s
+    }
+}

@@ -1,0 +1,131 @@
+//! `ipu campaign`: runs an algorithm over a scenario (generated on the fly, or a folder written by
+//! `ipu scene`) and writes the paper's tables (`tables.md`, `metrics.json`), the per-frame CSV and
+//! the figures. `--shard K/N` runs one slice; `ipu campaign merge` joins the slices.
+
+use std::path::PathBuf;
+
+use anyhow::Context;
+use clap::{Subcommand, ValueEnum};
+
+use super::scene::{SceneArgs, progress_bar};
+use crate::campaign::estimators::ThresholdCentroid;
+use crate::campaign::{
+    CentreReference, Estimator, FrameSource, Shard, records, run as run_campaign, write_outputs,
+};
+use crate::scene::SceneGenerator;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Algorithm {
+    /// Thresholded centre of brightness with the Lambert phase correction (a baseline).
+    ThresholdCentroid,
+}
+
+#[derive(Debug, clap::Args)]
+#[command(args_conflicts_with_subcommands = true)]
+pub struct Args {
+    #[command(subcommand)]
+    pub command: Option<Command>,
+    #[command(flatten)]
+    pub run: RunArgs,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Joins the outputs of `--shard` runs into one campaign.
+    Merge {
+        /// Output folder of the merged campaign.
+        #[arg(long, short)]
+        out: PathBuf,
+        /// The shard output folders.
+        #[arg(required = true)]
+        shards: Vec<PathBuf>,
+        /// Algorithm name for the tables.
+        #[arg(long, default_value = "merged")]
+        name: String,
+    },
+}
+
+#[derive(Debug, clap::Args)]
+pub struct RunArgs {
+    #[command(flatten)]
+    pub scene: SceneArgs,
+    /// Read frames from a folder written by `ipu scene` instead of generating them.
+    #[arg(long)]
+    pub input: Option<PathBuf>,
+    #[arg(long, value_enum, default_value = "threshold-centroid")]
+    pub algorithm: Algorithm,
+    /// Run only frames with index % N == K.
+    #[arg(long, default_value = "0/1")]
+    pub shard: String,
+    /// Compare with the undistorted (default) or the distorted truth centre.
+    #[arg(long, value_enum, default_value = "undistorted")]
+    pub reference: CentreReference,
+    /// Output folder.
+    #[arg(long, short, default_value = "campaign")]
+    pub out: PathBuf,
+}
+
+pub fn run(args: Args) -> anyhow::Result<()> {
+    match args.command {
+        Some(Command::Merge { out, shards, name }) => {
+            let records = records::merge(&shards)?;
+            // The Figure 11 overlay belongs to the shard holding the earliest frame.
+            let first_dir = shards.iter().find(|d| {
+                std::fs::read_to_string(d.join("frames.csv"))
+                    .ok()
+                    .and_then(|t| records::from_csv(&t, "").ok())
+                    .and_then(|r| r.first().map(|r| r.index))
+                    == records.first().map(|r| r.index)
+            });
+            let metrics = write_outputs(&out, &name, &records, None)?;
+            if let Some(dir) = first_dir {
+                let overlay = dir.join("fig11_first_frame.png");
+                if overlay.exists() {
+                    std::fs::copy(&overlay, out.join("fig11_first_frame.png"))?;
+                }
+            }
+            print!("{}", metrics.tables());
+            Ok(())
+        }
+        None => run_one(args.run),
+    }
+}
+
+fn run_one(args: RunArgs) -> anyhow::Result<()> {
+    let shard: Shard = args.shard.parse()?;
+    let (source, focal_px) = match &args.input {
+        Some(dir) => {
+            let source = FrameSource::folder(dir)?;
+            let focal = match &source {
+                FrameSource::Folder { truths, .. } => truths.first().map(|t| t.focal_px),
+                FrameSource::Generated(_) => None,
+            }
+            .context("the input folder has no frames")?;
+            (source, focal)
+        }
+        None => {
+            let generator = SceneGenerator::new(args.scene.config()?)?;
+            let focal = generator.config().camera.focal_px;
+            (FrameSource::Generated(Box::new(generator)), focal)
+        }
+    };
+    let mut estimator: Box<dyn Estimator> = match args.algorithm {
+        Algorithm::ThresholdCentroid => Box::new(ThresholdCentroid {
+            threshold: 30,
+            focal_px,
+            mean_radius_m: 382.5,
+        }),
+    };
+    let total = (0..source.len()).filter(|&k| shard.contains(k)).count();
+    let bar = progress_bar(total, estimator.name());
+    let (records, first) =
+        run_campaign(&source, estimator.as_mut(), shard, args.reference, |_| {
+            bar.inc(1)
+        })?;
+    bar.finish();
+    let name = estimator.name().to_string();
+    let metrics = write_outputs(&args.out, &name, &records, first.as_ref())?;
+    print!("{}", metrics.tables());
+    eprintln!("outputs in {}", args.out.display());
+    Ok(())
+}

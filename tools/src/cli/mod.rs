@@ -1,0 +1,4 @@
+//! Subcommands of the `ipu` binary: each has its clap arguments and its `run` function here.
+
+pub mod campaign;
+pub mod scene;
