@@ -389,6 +389,12 @@ impl Renderer {
         let s = self.settings.supersampling;
         let (w, h) = (cam.width, cam.height);
         let inv = 1.0 / (s * s) as f32;
+        // Grid offset of output pixel (0, 0) when there is no distortion (the grid then starts
+        // one pixel before the frame).
+        let off = [
+            (-self.origin[0]).max(0) as usize * s,
+            (-self.origin[1]).max(0) as usize * s,
+        ];
         let rows: Vec<(Vec<f32>, Vec<f64>)> = (0..h)
             .into_par_iter()
             .map(|y| {
@@ -399,22 +405,23 @@ impl Renderer {
                     for sy in 0..s {
                         for sx in 0..s {
                             let (col, row) = (x * s + sx, y * s + sy);
-                            let g = if self.lookup.is_empty() {
-                                let off = [
-                                    (-self.origin[0]) as usize * s,
-                                    (-self.origin[1]) as usize * s,
-                                ];
-                                [(col + off[0]) as f32, (row + off[1]) as f32]
+                            let cell = if self.lookup.is_empty() {
+                                // Without distortion the sub-samples are grid samples.
+                                let cell = (row + off[1]) * gw + col + off[0];
+                                sum += shade[cell];
+                                cell
                             } else {
-                                self.lookup[row * w * s + col]
-                            };
-                            sum += bilinear(&shade, gw, gh, g);
-                            let (nx, ny) = (g[0].round(), g[1].round());
-                            if nx >= 0.0 && ny >= 0.0 && (nx as usize) < gw && (ny as usize) < gh {
-                                let id = zbuf.id[ny as usize * gw + nx as usize];
-                                if id != NO_HIT {
-                                    visible[scene.locate(id).0] += inv as f64;
+                                let g = self.lookup[row * w * s + col];
+                                sum += bilinear(&shade, gw, gh, g);
+                                let (nx, ny) = (g[0].round(), g[1].round());
+                                if nx < 0.0 || ny < 0.0 || nx as usize >= gw || ny as usize >= gh {
+                                    continue;
                                 }
+                                ny as usize * gw + nx as usize
+                            };
+                            let id = zbuf.id[cell];
+                            if id != NO_HIT {
+                                visible[scene.locate(id).0] += inv as f64;
                             }
                         }
                     }

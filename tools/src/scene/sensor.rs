@@ -14,7 +14,7 @@ use std::path::Path;
 use clamb_core::{BitDepth, GrayImage};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use rand_distr::{Distribution, Normal, Poisson};
+use rand_distr::{Distribution, Normal};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
@@ -259,12 +259,21 @@ pub fn expose(
     GrayImage::new(w, h, BitDepth::Eight, pixels).expect("size and range hold by construction")
 }
 
-/// A Poisson draw; above 1e6 electrons the normal limit (the Poisson sampler's own range).
+/// A Poisson draw: Knuth's product of uniforms below a mean of 30 (the dark sky), the normal
+/// limit above (its skewness, 1 / sqrt(mean) < 0.2, is far below what the 8-bit output resolves),
+/// which keeps a 1020 x 1020 frame's shot noise at a few tens of milliseconds.
 fn shot(rng: &mut ChaCha8Rng, mean: f64) -> f64 {
     if mean <= 0.0 {
         0.0
-    } else if mean < 1e6 {
-        Poisson::new(mean).expect("positive mean").sample(rng)
+    } else if mean < 30.0 {
+        let limit = (-mean).exp();
+        let mut product: f64 = rng.r#gen();
+        let mut count = 0.0;
+        while product > limit {
+            product *= rng.r#gen::<f64>();
+            count += 1.0;
+        }
+        count
     } else {
         mean + mean.sqrt() * rng.sample::<f64, _>(rand_distr::StandardNormal)
     }
@@ -364,6 +373,22 @@ mod tests {
         // Same seed, same frame; another seed, another frame.
         assert_eq!(img, expose(&flat(0.15, w, h), &config, &cal, 7));
         assert_ne!(img, expose(&flat(0.15, w, h), &config, &cal, 8));
+    }
+
+    #[test]
+    fn dark_shot_noise_is_poisson() {
+        // Mean 20 e-: Knuth's sampler; mean and variance both 20.
+        let mut rng = ChaCha8Rng::seed_from_u64(5);
+        let draws: Vec<f64> = (0..100_000).map(|_| shot(&mut rng, 20.0)).collect();
+        let mean = draws.iter().sum::<f64>() / 1e5;
+        let var = draws.iter().map(|d| (d - mean).powi(2)).sum::<f64>() / 1e5;
+        assert!(
+            (mean - 20.0).abs() < 0.1 && (var - 20.0).abs() < 0.5,
+            "{mean} {var}"
+        );
+        // P(0) = e^-20 is tiny; P(k = 20) = 0.0888.
+        let p20 = draws.iter().filter(|&&d| d == 20.0).count() as f64 / 1e5;
+        assert!((p20 - 0.0888).abs() < 0.005, "{p20}");
     }
 
     #[test]
