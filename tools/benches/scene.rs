@@ -19,5 +19,11 @@ fn frames(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, frames);
+criterion_group! {
+    name = benches;
+    // No criterion plots: plotters is built with ab_glyph here, which has no font until one is
+    // registered, and the bench needs none.
+    config = Criterion::default().without_plots();
+    targets = frames
+}
 criterion_main!(benches);
