@@ -18,7 +18,7 @@ spec:
           command: ["/bin/sh", "-c"]
           args:
             - >-
-              ipu campaign --scenario monte-carlo --frames 2000 --seed 42 --algorithm clamb
+              ipu campaign --scenario monte-carlo --frames 2000 --seed 42 --algorithm threshold-centroid
               --shard "${JOB_COMPLETION_INDEX}/20" --out "/runs/mc/shard-${JOB_COMPLETION_INDEX}"
           env:
             - name: RAYON_NUM_THREADS

@@ -11,5 +11,5 @@ set -euo pipefail
 SHARDS=${SLURM_ARRAY_TASK_COUNT:-20}
 K=${SLURM_ARRAY_TASK_ID:?run as a Slurm array task}
 export RAYON_NUM_THREADS=${SLURM_CPUS_PER_TASK:-2}
-ipu campaign --scenario monte-carlo --frames 2000 --seed 42 --algorithm clamb \
+ipu campaign --scenario monte-carlo --frames 2000 --seed 42 --algorithm threshold-centroid \
     --shard "${K}/${SHARDS}" --out "runs/mc/shard-${K}"

@@ -362,6 +362,9 @@ fn bad_configuration_is_an_error() {
     });
     assert!(SceneGenerator::new(config).is_err());
     let mut config = SceneConfig::default();
+    config.system.sun_elevation_deg = 90.0;
+    assert!(SceneGenerator::new(config).is_err());
+    let mut config = SceneConfig::default();
     config.didymos.albedo = -1.0;
     assert!(SceneGenerator::new(config).is_err());
     let mut config = SceneConfig::default();

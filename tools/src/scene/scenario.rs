@@ -26,7 +26,8 @@ pub struct SystemConfig {
     /// Didymos' rotation angle and Dimorphos' orbit angle at t = 0, deg.
     pub spin_phase_deg: f64,
     pub orbit_phase_deg: f64,
-    /// The Sun's elevation above the orbit plane, deg (its azimuth defines inertial +x).
+    /// The Sun's elevation above the orbit plane, deg, within +-89 (its azimuth defines inertial
+    /// +x; the viewing planes are built around the pole, which must not be the Sun direction).
     pub sun_elevation_deg: f64,
 }
 
@@ -79,12 +80,12 @@ impl SystemConfig {
             .all(|v| v.is_finite() && *v > 0.0)
             && self.spin_phase_deg.is_finite()
             && self.orbit_phase_deg.is_finite()
-            && (-90.0..=90.0).contains(&self.sun_elevation_deg)
+            && (-89.0..=89.0).contains(&self.sun_elevation_deg)
         {
             Ok(())
         } else {
             Err(SceneError::Config(
-                "system: periods and orbit radius must be positive, sun elevation in -90..=90"
+                "system: periods and orbit radius must be positive, sun elevation in -89..=89"
                     .into(),
             ))
         }
