@@ -20,12 +20,18 @@ struct Cli {
 enum Command {
     /// Run an image-processing algorithm offline on image files.
     Process(cli::process::ProcessArgs),
+    /// Render synthetic Didymos scenes with ground truth.
+    Scene(cli::scene::Args),
+    /// Evaluate an algorithm over a scenario: the paper's tables, plots and a CSV.
+    Campaign(cli::campaign::Args),
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Process(args) => cli::process::run(&args),
+        Command::Scene(args) => cli::scene::run(args).map(|()| ExitCode::SUCCESS),
+        Command::Campaign(args) => cli::campaign::run(args).map(|()| ExitCode::SUCCESS),
     };
     match result {
         Ok(code) => code,

@@ -1,3 +1,5 @@
 //! Subcommands of the `ipu` binary: each has its clap arguments and its `run` function here.
 
+pub mod campaign;
 pub mod process;
+pub mod scene;
