@@ -55,3 +55,71 @@ impl Estimator for ThresholdCentroid {
         })
     }
 }
+
+/// CLAMB (either chain) as a campaign estimator, planned once per image size.
+pub struct ClambEstimator {
+    name: &'static str,
+    config: clamb_core::ClambConfig,
+    calibration: clamb_core::Calibration,
+    clamb: Option<clamb_core::Clamb>,
+}
+
+impl ClambEstimator {
+    pub fn new(config: clamb_core::ClambConfig, calibration: clamb_core::Calibration) -> Self {
+        let name = match config.mode {
+            clamb_core::ClambMode::Paper => "clamb-paper",
+            clamb_core::ClambMode::Improved => "clamb",
+        };
+        Self {
+            name,
+            config,
+            calibration,
+            clamb: None,
+        }
+    }
+}
+
+/// The CLAMB calibration (bias, gain, defective pixels) from the scene generator's fixed pattern:
+/// what the camera calibration of the real AFC would deliver.
+pub fn clamb_calibration(scene: &crate::scene::sensor::Calibration) -> clamb_core::Calibration {
+    clamb_core::Calibration {
+        bias: Some(scene.bias.clone()),
+        gain: Some(scene.gain.clone()),
+        bad_pixels: scene.bad_pixels.iter().map(|p| (p.x, p.y)).collect(),
+    }
+}
+
+impl Estimator for ClambEstimator {
+    fn name(&self) -> &str {
+        self.name
+    }
+
+    fn estimate(&mut self, frame: &FrameInput) -> Result<Estimate, String> {
+        let (w, h) = (frame.image.width(), frame.image.height());
+        if self.clamb.as_ref().is_none_or(|c| c.size() != (w, h)) {
+            let calibration = if self.calibration.bias.as_ref().is_some_and(|b| b.len() != w * h) {
+                clamb_core::Calibration::identity()
+            } else {
+                self.calibration.clone()
+            };
+            let clamb = clamb_core::Clamb::with_calibration(&self.config, w, h, calibration)
+                .map_err(|e| e.to_string())?;
+            self.clamb = Some(clamb);
+        }
+        let clamb = self.clamb.as_mut().expect("planned above");
+        let report = clamb
+            .process(
+                frame.image,
+                Some(frame.sun_camera),
+                &clamb_core::CancelToken::new(),
+            )
+            .map_err(|e| e.to_string())?;
+        Ok(Estimate {
+            centre_px: [report.centre_x, report.centre_y],
+            radius_px: report.radius_px,
+            coarse_radius_px: report.coarse_radius_px,
+            range_m: report.range_m,
+            flags: u32::from(report.flags),
+        })
+    }
+}

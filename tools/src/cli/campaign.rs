@@ -8,7 +8,7 @@ use anyhow::Context;
 use clap::{Subcommand, ValueEnum};
 
 use super::scene::{SceneArgs, progress_bar};
-use crate::campaign::estimators::ThresholdCentroid;
+use crate::campaign::estimators::{ClambEstimator, ThresholdCentroid, clamb_calibration};
 use crate::campaign::{
     CentreReference, Estimator, FrameSource, Shard, records, run as run_campaign, write_outputs,
 };
@@ -16,6 +16,10 @@ use crate::scene::SceneGenerator;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum Algorithm {
+    /// CLAMB, the improved chain (radius scan, then a fit of the sun-facing limb).
+    Clamb,
+    /// CLAMB as the paper describes it (section 4).
+    ClambPaper,
     /// Thresholded centre of brightness with the Lambert phase correction (a baseline).
     ThresholdCentroid,
 }
@@ -52,7 +56,7 @@ pub struct RunArgs {
     /// Read frames from a folder written by `ipu scene` instead of generating them.
     #[arg(long)]
     pub input: Option<PathBuf>,
-    #[arg(long, value_enum, default_value = "threshold-centroid")]
+    #[arg(long, value_enum, default_value = "clamb")]
     pub algorithm: Algorithm,
     /// Run only frames with index % N == K.
     #[arg(long, default_value = "0/1")]
@@ -93,7 +97,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
 
 fn run_one(args: RunArgs) -> anyhow::Result<()> {
     let shard: Shard = args.shard.parse()?;
-    let (source, focal_px) = match &args.input {
+    let (source, focal_px, calibration) = match &args.input {
         Some(dir) => {
             let source = FrameSource::folder(dir)?;
             let focal = match &source {
@@ -101,15 +105,25 @@ fn run_one(args: RunArgs) -> anyhow::Result<()> {
                 FrameSource::Generated(_) => None,
             }
             .context("the input folder has no frames")?;
-            (source, focal)
+            (source, focal, folder_calibration(dir)?)
         }
         None => {
             let generator = SceneGenerator::new(args.scene.config()?)?;
             let focal = generator.config().camera.focal_px;
-            (FrameSource::Generated(Box::new(generator)), focal)
+            let calibration = clamb_calibration(generator.calibration());
+            (FrameSource::Generated(Box::new(generator)), focal, calibration)
         }
     };
+    let clamb = |mode| {
+        let config = clamb_core::ClambConfig {
+            mode,
+            ..clamb_core::ClambConfig::default()
+        };
+        Box::new(ClambEstimator::new(config, calibration.clone()))
+    };
     let mut estimator: Box<dyn Estimator> = match args.algorithm {
+        Algorithm::Clamb => clamb(clamb_core::ClambMode::Improved),
+        Algorithm::ClambPaper => clamb(clamb_core::ClambMode::Paper),
         Algorithm::ThresholdCentroid => Box::new(ThresholdCentroid {
             threshold: 30,
             focal_px,
@@ -128,4 +142,29 @@ fn run_one(args: RunArgs) -> anyhow::Result<()> {
     print!("{}", metrics.tables());
     eprintln!("outputs in {}", args.out.display());
     Ok(())
+}
+
+/// The calibration files `ipu scene` writes beside its images (`calibration.json` with the size,
+/// `bias.f32`, `gain.f32`, `bad_pixels.csv`); identity when there are none.
+fn folder_calibration(dir: &std::path::Path) -> anyhow::Result<clamb_core::Calibration> {
+    let header = dir.join("calibration.json");
+    if !header.exists() {
+        return Ok(clamb_core::Calibration::identity());
+    }
+    let text = std::fs::read_to_string(&header).with_context(|| header.display().to_string())?;
+    let json: serde_json::Value = serde_json::from_str(&text)?;
+    let side = |key: &str| {
+        json[key]
+            .as_u64()
+            .map(|v| v as usize)
+            .with_context(|| format!("{}: no {key}", header.display()))
+    };
+    let existing = |name: &str| Some(dir.join(name)).filter(|p| p.exists());
+    super::process::load_calibration_files(
+        existing("bias.f32").as_deref(),
+        existing("gain.f32").as_deref(),
+        existing("bad_pixels.csv").as_deref(),
+        side("width")?,
+        side("height")?,
+    )
 }

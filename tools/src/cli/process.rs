@@ -136,17 +136,33 @@ fn merge(base: &mut toml::Table, over: toml::Table) {
 }
 
 fn load_calibration(args: &ProcessArgs, width: usize, height: usize) -> Result<Calibration> {
-    let matrix = |what: &'static str, path: &Option<PathBuf>| -> Result<Option<Vec<f32>>> {
-        path.as_ref()
-            .map(|p| {
-                let bytes =
-                    fs::read(p).with_context(|| format!("reading {what} {}", p.display()))?;
-                parse_matrix_f32_le(what, &bytes, width, height)
-                    .with_context(|| format!("{what} {}", p.display()))
-            })
-            .transpose()
+    load_calibration_files(
+        args.bias.as_deref(),
+        args.gain.as_deref(),
+        args.bad_pixels.as_deref(),
+        width,
+        height,
+    )
+}
+
+/// Reads calibration files in the formats of `clamb_core::calibration` (raw little-endian f32
+/// matrices of `width x height`, an `x,y` bad-pixel list); each one absent is the identity.
+pub fn load_calibration_files(
+    bias: Option<&Path>,
+    gain: Option<&Path>,
+    bad_pixels: Option<&Path>,
+    width: usize,
+    height: usize,
+) -> Result<Calibration> {
+    let matrix = |what: &'static str, path: Option<&Path>| -> Result<Option<Vec<f32>>> {
+        path.map(|p| {
+            let bytes = fs::read(p).with_context(|| format!("reading {what} {}", p.display()))?;
+            parse_matrix_f32_le(what, &bytes, width, height)
+                .with_context(|| format!("{what} {}", p.display()))
+        })
+        .transpose()
     };
-    let bad_pixels = match &args.bad_pixels {
+    let bad_pixels = match bad_pixels {
         Some(p) => {
             let text = fs::read_to_string(p)
                 .with_context(|| format!("reading bad-pixel list {}", p.display()))?;
@@ -155,8 +171,8 @@ fn load_calibration(args: &ProcessArgs, width: usize, height: usize) -> Result<C
         None => Vec::new(),
     };
     Ok(Calibration {
-        bias: matrix("bias", &args.bias)?,
-        gain: matrix("gain", &args.gain)?,
+        bias: matrix("bias", bias)?,
+        gain: matrix("gain", gain)?,
         bad_pixels,
     })
 }
