@@ -18,6 +18,8 @@ struct Cli {
 
 #[derive(Debug, Subcommand)]
 enum Command {
+    /// The main job on built-in defaults: an IPU in this process, fly-by frames through it, results.
+    Demo(cli::demo::Args),
     /// Run an image-processing algorithm offline on image files.
     Process(cli::process::ProcessArgs),
     /// Render synthetic Didymos scenes with ground truth.
@@ -29,6 +31,7 @@ enum Command {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
+        Command::Demo(args) => cli::demo::run(args).map(|()| ExitCode::SUCCESS),
         Command::Process(args) => cli::process::run(&args),
         Command::Scene(args) => cli::scene::run(args).map(|()| ExitCode::SUCCESS),
         Command::Campaign(args) => cli::campaign::run(args).map(|()| ExitCode::SUCCESS),

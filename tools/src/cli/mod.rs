@@ -1,5 +1,6 @@
 //! Subcommands of the `ipu` binary: each has its clap arguments and its `run` function here.
 
 pub mod campaign;
+pub mod demo;
 pub mod process;
 pub mod scene;
