@@ -57,12 +57,16 @@ pub mod flags {
     pub const SATURATED_PIXELS: u16 = 1 << 7;
     /// The distortion model could not be inverted at the centre; the distorted centre is reported.
     pub const DISTORTION_FAILED: u16 = 1 << 8;
+    /// The centre lies farther than half a radius outside the bounding box of the bright pixels:
+    /// no Lambert sphere lit from any direction has its centre there.
+    pub const CENTRE_OFF_LIT: u16 = 1 << 9;
 
     /// Flags that make a result invalid.
-    pub const INVALIDATING: u16 = BODY_AT_BORDER | FEW_LIT_PIXELS | LOW_PEAK | DISTORTION_FAILED;
+    pub const INVALIDATING: u16 =
+        BODY_AT_BORDER | FEW_LIT_PIXELS | LOW_PEAK | DISTORTION_FAILED | CENTRE_OFF_LIT;
 
     /// Every flag with its name, in bit order.
-    pub const NAMES: [(u16, &str); 9] = [
+    pub const NAMES: [(u16, &str); 10] = [
         (BODY_AT_BORDER, "body_at_border"),
         (FEW_LIT_PIXELS, "few_lit_pixels"),
         (RADIUS_FIT_FALLBACK, "radius_fit_fallback"),
@@ -72,6 +76,7 @@ pub mod flags {
         (RADIUS_CLAMPED, "radius_clamped"),
         (SATURATED_PIXELS, "saturated_pixels"),
         (DISTORTION_FAILED, "distortion_failed"),
+        (CENTRE_OFF_LIT, "centre_off_lit"),
     ];
 }
 
@@ -189,6 +194,8 @@ struct LitStats {
     count: u32,
     at_border: bool,
     max: f32,
+    /// Bounding box of the bright pixels (working pixels): x min, x max, y min, y max.
+    bounds: [usize; 4],
 }
 
 impl Clamb {
@@ -479,6 +486,18 @@ impl Clamb {
         {
             flags |= flags::BODY_AT_BORDER;
         }
+        // The lit region of a Lambert sphere spans its full diameter across the sun direction and
+        // reaches at least -cos(phase) r from the centre towards the sun (0.17 r at 100 deg): the
+        // centre lies within half a radius of the lit bounding box unless the fit went astray.
+        let [x_min, x_max, y_min, y_max] = lit.bounds;
+        let slack = 0.5 * radius + 2.0;
+        if x < x_min as f64 - slack
+            || x > x_max as f64 + slack
+            || y < y_min as f64 - slack
+            || y > y_max as f64 + slack
+        {
+            flags |= flags::CENTRE_OFF_LIT;
+        }
 
         // Working pixels -> full-resolution pixels, then undistort.
         let b = self.binning as f64;
@@ -561,6 +580,7 @@ impl Clamb {
         let mut count = 0u32;
         let mut at_border = false;
         let mut max = f32::MIN;
+        let mut bounds = [usize::MAX, 0, usize::MAX, 0];
         for (y, row) in self.work.chunks_exact(w).enumerate() {
             let edge_row = y == 0 || y + 1 == h;
             for (x, &v) in row.iter().enumerate() {
@@ -568,6 +588,12 @@ impl Clamb {
                 if v > threshold {
                     count += 1;
                     at_border |= edge_row || x == 0 || x + 1 == w;
+                    bounds = [
+                        bounds[0].min(x),
+                        bounds[1].max(x),
+                        bounds[2].min(y),
+                        bounds[3].max(y),
+                    ];
                 }
             }
         }
@@ -575,6 +601,7 @@ impl Clamb {
             count,
             at_border,
             max,
+            bounds,
         }
     }
 

@@ -24,6 +24,15 @@ use rustfft::{Fft, FftPlanner};
 use crate::peak::{argmax, subpixel_peak};
 use crate::template::SphereTemplate;
 
+/// Placements whose window holds less than this fraction of the whole image's energy score 0.
+///
+/// The f32 FFT leaves an absolute error in `C(p)` of order `eps * log2(n) * |I| * |T|` (global
+/// norms, eps = 6e-8), so the score's error is of order `eps * log2(n) * sqrt(E_total / E(p))`:
+/// at placements over (almost) dark sky, or with the window mostly outside the image, `E(p)` is
+/// tiny (or a round-off residue of the sliding sums) and the quotient is noise that can exceed 1
+/// and win the peak search. Above this floor the error stays below about 2e-4 for n <= 4096.
+const ENERGY_FLOOR_FRACTION: f64 = 1e-5;
+
 /// The best placement of one template.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CorrelationPeak {
@@ -54,6 +63,8 @@ pub struct CorrelationEngine {
     score: Vec<f32>,
     width: usize,
     height: usize,
+    /// Sum of squares of the loaded image.
+    image_energy: f64,
 }
 
 impl std::fmt::Debug for CorrelationEngine {
@@ -104,6 +115,7 @@ impl CorrelationEngine {
             col_inv,
             width: 0,
             height: 0,
+            image_energy: 0.0,
         }
     }
 
@@ -152,6 +164,7 @@ impl CorrelationEngine {
         }
         self.width = width;
         self.height = height;
+        self.image_energy = img.iter().map(|&v| (v as f64) * (v as f64)).sum();
     }
 
     /// Correlates `template` with the loaded image (`img` must be the same buffer given to
@@ -215,6 +228,7 @@ impl CorrelationEngine {
         // Inverse rows fused with the normalisation.
         let scale = 1.0 / (n as f64 * n as f64);
         let template_norm = template_energy.sqrt();
+        let energy_floor = (ENERGY_FLOOR_FRACTION * self.image_energy).max(f64::MIN_POSITIVE);
         self.column_energy[..w].fill(0.0);
         for y in 0..(reach + 1).min(h) {
             add_row_energy(&mut self.column_energy, &img[y * w..(y + 1) * w], 1.0);
@@ -250,7 +264,7 @@ impl CorrelationEngine {
                 let energy =
                     self.prefix[(x + reach + 1).min(w)] - self.prefix[x.saturating_sub(reach)];
                 let c = self.row_real[x] as f64 * scale;
-                *o = if energy > 1e-9 && c > 0.0 {
+                *o = if energy > energy_floor && c > 0.0 {
                     (c / (template_norm * energy.sqrt())) as f32
                 } else {
                     0.0
