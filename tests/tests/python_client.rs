@@ -72,8 +72,11 @@ async fn a_python_spacepackets_client_is_served() {
         (cx - 83.25).abs() < 0.5 && (cy - 71.5).abs() < 0.5,
         "centre {cx}, {cy}"
     );
+    // Default target Didymos: the limb radius scaled to its mean size (765 / 850, see round_trip.rs).
+    let didymos = clamb_core::config::BodyConfig::DIDYMOS;
+    let expected = 40.0 * didymos.mean_diameter_m / didymos.equatorial_diameter_m;
     assert!(
-        (clamb["radius"].as_f64().unwrap() - 40.0).abs() < 1.0,
+        (clamb["radius"].as_f64().unwrap() - expected).abs() < 1.0,
         "{clamb}"
     );
     let bad = result["bad_crc"].as_array().unwrap();
