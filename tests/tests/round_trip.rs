@@ -55,9 +55,14 @@ async fn uploaded_sphere_is_centred_and_matches_direct_processing() {
         "centre {:?} vs truth ({cx}, {cy})",
         report.centre
     );
+    // The default target is Didymos: the improved chain fits the limb with Didymos' outline and
+    // reports the radius of its mean (volume-equivalent) size, i.e. the limb radius scaled by the
+    // mean over the equatorial diameter.
+    let didymos = clamb_core::config::BodyConfig::DIDYMOS;
+    let expected = radius * didymos.mean_diameter_m / didymos.equatorial_diameter_m;
     assert!(
-        (f64::from(report.radius) - radius).abs() < 1.0,
-        "radius {}",
+        (f64::from(report.radius) - expected).abs() < 1.0,
+        "radius {} against {expected}",
         report.radius
     );
 
