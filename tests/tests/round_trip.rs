@@ -83,8 +83,13 @@ async fn uploaded_sphere_is_centred_and_matches_direct_processing() {
     assert_eq!(report.radius, direct.radius_px as f32);
     assert_eq!(report.coarse_radius, direct.coarse_radius_px as f32);
     assert_eq!(report.apparent_range_m, direct.range_m as f32);
-    assert_eq!(report.peak_correlation, direct.peak_correlation as f32);
-    assert_eq!(report.validity, direct.flags);
+    // The score's last bits depend on FFT summation order (the service plans its own FFTs).
+    assert!((f64::from(report.peak_correlation) - direct.peak_correlation).abs() < 1e-5);
+    // The 220,1 carries the ICD validity bits (docs/icd.md 3.6), mapped from CLAMB's flags.
+    assert_eq!(
+        report.validity & pus::tm::validity::CENTRE_VALID != 0,
+        direct.valid()
+    );
 
     ipu.shutdown();
     ipu.stopped().await;
