@@ -159,6 +159,7 @@ pub struct IpuClient {
     sequence_count: u16,
     source_id: u16,
     part_len: usize,
+    timeout: Duration,
     archive: Option<Box<dyn Write + Send>>,
     closed: bool,
     task: JoinHandle<()>,
@@ -188,6 +189,7 @@ impl IpuClient {
             sequence_count: 0,
             source_id,
             part_len: DEFAULT_PART_LEN,
+            timeout: DEFAULT_TIMEOUT,
             archive: None,
             closed: false,
             task,
@@ -203,6 +205,12 @@ impl IpuClient {
     /// Part size used by [`IpuClient::upload_image`].
     pub fn set_part_len(&mut self, part_len: usize) {
         self.part_len = part_len;
+    }
+
+    /// The wait for each TC's completion in [`IpuClient::ping`], [`IpuClient::upload_image`] and
+    /// [`IpuClient::process`] (default [`DEFAULT_TIMEOUT`]).
+    pub fn set_timeout(&mut self, timeout: Duration) {
+        self.timeout = timeout;
     }
 
     pub fn source_id(&self) -> u16 {
@@ -362,7 +370,7 @@ impl IpuClient {
     pub async fn ping(&mut self) -> Result<Duration, ClientError> {
         let start = Instant::now();
         let v = self
-            .execute(&Telecommand::Ping, DEFAULT_TIMEOUT)
+            .execute(&Telecommand::Ping, self.timeout)
             .await?
             .into_result()?;
         if !v
@@ -396,7 +404,7 @@ impl IpuClient {
         acquisition_time: CucTime,
     ) -> Result<(), ClientError> {
         for part in image_parts(image_id, image, acquisition_time, self.part_len)? {
-            self.execute(&part, DEFAULT_TIMEOUT).await?.into_result()?;
+            self.execute(&part, self.timeout).await?.into_result()?;
         }
         Ok(())
     }
@@ -405,7 +413,7 @@ impl IpuClient {
     pub async fn process(&mut self, request: ProcessRequest) -> Result<ProcessResult, ClientError> {
         let start = Instant::now();
         let verification = self
-            .execute(&request.telecommand(), DEFAULT_TIMEOUT)
+            .execute(&request.telecommand(), self.timeout)
             .await?
             .into_result()?;
         let round_trip = start.elapsed();

@@ -1,0 +1,435 @@
+//! `ipu replay` against a live IPU on 127.0.0.1:0: a small generated set (sidecar sun and truth,
+//! no sidecar so the IPU estimates the sun, a blank frame the algorithm refuses, a file that is not
+//! an image), checked against CLAMB run directly with the service's configuration, the truth, the
+//! output files, resumption, the TM archive walked by `pus`, and the CLI's exit status.
+
+use std::f64::consts::FRAC_1_SQRT_2;
+use std::net::SocketAddr;
+use std::path::{Path, PathBuf};
+
+use clamb_core::clamb::Clamb;
+use clamb_core::{CancelToken, GrayImage, Vec3};
+use clap::Parser;
+use ipu_service::ServiceConfig;
+use ipu_service::processing::{clamb_config, initial_parameters};
+use ipu_tools::replay::{self, ReplayConfig, ReplayRecord};
+use pus::ids::{FailureCode, MessageType};
+use pus::tm::{TmReport, parse_tm};
+
+const SIDE: usize = 256;
+
+/// A Lambertian sphere of `radius` px at (`cx`, `cy`) lit from `sun`, 4 x 4 supersampled, on a
+/// black sky (the black-box tests' analytic renderer, independent of clamb-core).
+fn lambert_sphere(cx: f64, cy: f64, radius: f64, sun: [f64; 3], peak: f64) -> GrayImage {
+    const SS: usize = 4;
+    let mut pixels = vec![0u16; SIDE * SIDE];
+    for y in 0..SIDE {
+        for x in 0..SIDE {
+            let mut sum = 0.0;
+            for sy in 0..SS {
+                for sx in 0..SS {
+                    let u = (x as f64 - 0.5 + (sx as f64 + 0.5) / SS as f64 - cx) / radius;
+                    let v = (y as f64 - 0.5 + (sy as f64 + 0.5) / SS as f64 - cy) / radius;
+                    let rr = u * u + v * v;
+                    if rr < 1.0 {
+                        let n = [u, v, -(1.0 - rr).sqrt()];
+                        let cos = n[0] * sun[0] + n[1] * sun[1] + n[2] * sun[2];
+                        sum += cos.max(0.0);
+                    }
+                }
+            }
+            pixels[y * SIDE + x] = (peak * sum / (SS * SS) as f64).round().clamp(0.0, 255.0) as u16;
+        }
+    }
+    GrayImage::new(SIDE, SIDE, clamb_core::BitDepth::Eight, pixels).unwrap()
+}
+
+fn quiet_config() -> ServiceConfig {
+    let mut config = ServiceConfig::ephemeral();
+    config.timing.hk_enabled = false;
+    config
+}
+
+struct Scene {
+    file: &'static str,
+    centre: [f64; 2],
+    radius: f64,
+    sun: [f64; 3],
+}
+
+const SCENES: [Scene; 3] = [
+    Scene {
+        file: "f1.png",
+        centre: [120.3, 131.7],
+        radius: 50.0,
+        sun: [0.5, 0.0, -0.866_025_403_784_438_6],
+    },
+    Scene {
+        file: "f2.png",
+        centre: [140.6, 110.2],
+        radius: 40.0,
+        sun: [0.0, FRAC_1_SQRT_2, -FRAC_1_SQRT_2],
+    },
+    Scene {
+        file: "f3.png",
+        centre: [128.0, 128.0],
+        radius: 60.0,
+        sun: [0.0, 0.0, -1.0],
+    },
+];
+
+/// The set: f1 with an `IMAGE.json` sidecar (sun and full truth), f2 with a `stem.json` sidecar
+/// (sun and centre), f3 without one (the IPU estimates the sun), a black frame, a broken file.
+fn write_set(dir: &Path) -> Vec<GrayImage> {
+    let mut images = Vec::new();
+    for s in &SCENES {
+        let image = lambert_sphere(s.centre[0], s.centre[1], s.radius, s.sun, 220.0);
+        ipu_tools::imageio::write_png(&dir.join(s.file), &image).unwrap();
+        images.push(image);
+    }
+    let [f1, f2, _] = &SCENES;
+    std::fs::write(
+        dir.join("f1.png.json"),
+        serde_json::json!({"sun": f1.sun, "centre": f1.centre, "radius_px": f1.radius, "range_m": 9000.0})
+            .to_string(),
+    )
+    .unwrap();
+    std::fs::write(
+        dir.join("f2.json"),
+        serde_json::json!({"sun": f2.sun, "centre": f2.centre}).to_string(),
+    )
+    .unwrap();
+    let black = GrayImage::from_u8(SIDE, SIDE, &vec![0; SIDE * SIDE]).unwrap();
+    ipu_tools::imageio::write_png(&dir.join("f4_black.png"), &black).unwrap();
+    images.push(black);
+    std::fs::write(dir.join("f5_broken.png"), b"\x89PNG\r\n\x1a\nnot really").unwrap();
+    images
+}
+
+/// CLAMB run directly with the configuration the service runs (its base and initial parameters).
+fn direct(image: &GrayImage, sun: Option<[f64; 3]>) -> Result<clamb_core::ClambReport, u16> {
+    let base = quiet_config().clamb;
+    let config = clamb_config(&base, &initial_parameters(&base), pus::ids::Target::Didymos);
+    let mut clamb = Clamb::new(&config, image.width(), image.height()).unwrap();
+    clamb
+        .process(
+            image,
+            sun.map(|s| Vec3::new(s[0], s[1], s[2])),
+            &CancelToken::new(),
+        )
+        .map_err(|e| e.reason_code())
+}
+
+fn record<'a>(records: &'a [ReplayRecord], dir: &Path, file: &str) -> &'a ReplayRecord {
+    let name = dir.join(file).display().to_string();
+    records
+        .iter()
+        .find(|r| r.image == name)
+        .unwrap_or_else(|| panic!("no record for {name}"))
+}
+
+/// Every packet of a TM archive, split by its CCSDS length field and decoded by `pus`.
+fn archive_packets(path: &Path) -> Vec<pus::tm::ParsedTm> {
+    let bytes = std::fs::read(path).unwrap();
+    let mut packets = Vec::new();
+    let mut pos = 0;
+    while pos < bytes.len() {
+        let len = 7 + usize::from(u16::from_be_bytes([bytes[pos + 4], bytes[pos + 5]]));
+        packets.push(parse_tm(&bytes[pos..pos + len]).expect("archived TM decodes"));
+        pos += len;
+    }
+    assert_eq!(pos, bytes.len(), "the archive ends on a packet boundary");
+    packets
+}
+
+fn lines(path: &Path) -> usize {
+    std::fs::read_to_string(path).unwrap().lines().count()
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn replay_matches_direct_clamb_reports_failures_and_resumes() {
+    let ipu = ipu_service::start_ipsw(&quiet_config()).await.unwrap();
+    let work = tempfile::tempdir().unwrap();
+    let input = work.path().join("downlink");
+    std::fs::create_dir(&input).unwrap();
+    let images = write_set(&input);
+    let out = work.path().join("out");
+
+    let files = replay::collect_images(std::slice::from_ref(&input), false).unwrap();
+    assert_eq!(files.len(), 5, "sidecars are not images: {files:?}");
+    let config = ReplayConfig::new(ipu.addrs.nominal, files, out.clone());
+    let summary = replay::replay(&config).await.unwrap();
+    assert_eq!((summary.processed, summary.skipped), (5, 0));
+    assert_eq!((summary.ok, summary.failed), (3, 2));
+
+    let records = replay::load_results(&out.join(replay::RESULTS_JSONL)).unwrap();
+    assert_eq!(records.len(), 5);
+    for (scene, image) in SCENES.iter().zip(&images) {
+        let r = record(&records, &input, scene.file);
+        assert!(r.is_ok(), "{r:?}");
+        // f3 has no sidecar: the all-zero vector went out and the IPU estimated the sun.
+        let sent = if scene.file == "f3.png" {
+            None
+        } else {
+            Some(scene.sun)
+        };
+        let expected_source = match scene.file {
+            "f3.png" => "none",
+            _ => "sidecar",
+        };
+        assert_eq!(r.sun_source.as_deref(), Some(expected_source));
+        assert_eq!(r.sun, Some(sent.unwrap_or([0.0; 3]).map(|v| v as f32)));
+        // The IPU received the sun as f32 (ICD): run CLAMB directly on the same values.
+        let sent_f32 = sent.map(|s| s.map(|v| f64::from(v as f32)));
+        let d = direct(image, sent_f32).expect("direct CLAMB succeeds");
+        assert_eq!(
+            (r.centre_x, r.centre_y),
+            (Some(d.centre_x as f32), Some(d.centre_y as f32)),
+            "{}",
+            scene.file
+        );
+        assert_eq!(r.radius_px, Some(d.radius_px as f32));
+        assert_eq!(r.coarse_radius_px, Some(d.coarse_radius_px as f32));
+        assert_eq!(r.range_m, Some(d.range_m as f32));
+        assert_eq!(r.peak_correlation, Some(d.peak_correlation as f32));
+        assert_eq!(r.validity, Some(d.flags));
+        assert_eq!((r.width, r.height), (Some(SIDE), Some(SIDE)));
+    }
+    // Against the analytic truth (sun given): within a tenth of the radius (CLAMB's bias lies
+    // along the sun direction, DESIGN.md), and errors.md holds exactly these differences.
+    let errors = std::fs::read_to_string(out.join(replay::ERRORS_MD)).unwrap();
+    for scene in &SCENES[..2] {
+        let r = record(&records, &input, scene.file);
+        let dx = f64::from(r.centre_x.unwrap()) - scene.centre[0];
+        let dy = f64::from(r.centre_y.unwrap()) - scene.centre[1];
+        assert!(
+            dx.hypot(dy) < 0.1 * scene.radius,
+            "{}: error ({dx}, {dy})",
+            scene.file
+        );
+        let row = format!("{} | {dx:.3} | {dy:.3} |", r.image);
+        assert!(errors.contains(&row), "{row} not in\n{errors}");
+        assert_eq!(r.truth_centre_x, Some(scene.centre[0]));
+    }
+
+    // The blank frame: the IPU's own failure code, and the same reason CLAMB gives directly.
+    let black = record(&records, &input, "f4_black.png");
+    let reason = direct(&images[3], None).expect_err("CLAMB refuses a blank frame");
+    assert_eq!(black.status, "failed");
+    assert_eq!(black.failure_stage.as_deref(), Some("process"));
+    assert_eq!(
+        black.failure_code,
+        Some(FailureCode::AlgorithmFailure.value())
+    );
+    assert_eq!(black.failure_name.as_deref(), Some("algorithm failure"));
+    let detail = black.failure_detail.as_deref().unwrap();
+    assert!(detail.contains(&format!("reason: {reason}")), "{detail}");
+    assert!(black.failure_line().contains("IPU failure code 0x0020"));
+    let broken = record(&records, &input, "f5_broken.png");
+    assert_eq!(broken.failure_stage.as_deref(), Some("read"));
+    assert_eq!(broken.failure_code, None);
+
+    // results.csv: a header and a row per image, same order as results.jsonl.
+    let csv = std::fs::read_to_string(out.join(replay::RESULTS_CSV)).unwrap();
+    let rows: Vec<&str> = csv.lines().collect();
+    assert_eq!(rows[0], replay::CSV_COLUMNS.join(","));
+    assert_eq!(rows.len(), 6);
+    let f1 = record(&records, &input, "f1.png");
+    let f1_row = rows.iter().find(|l| l.contains("f1.png")).unwrap();
+    assert!(
+        f1_row.contains(&format!(",{},", f1.centre_x.unwrap())),
+        "{f1_row}"
+    );
+    assert!(
+        rows.iter()
+            .any(|l| l.contains("f4_black.png") && l.contains(",0x0020,"))
+    );
+
+    // errors.md: the two images with a true centre, and the statistics over them.
+    assert!(
+        errors.contains("f1.png |") && errors.contains("f2.png |"),
+        "{errors}"
+    );
+    assert!(!errors.contains("f3.png |"), "f3 has no truth");
+    assert!(errors.contains("| centre x | 2 |"), "{errors}");
+    assert!(errors.contains("| radius | 1 |"), "{errors}");
+
+    // Overlay of f1: estimated centre (cross) and circle in the estimate colour on the frame.
+    let overlay = std::fs::File::open(out.join("overlays/f1.png")).unwrap();
+    let mut reader = png::Decoder::new(std::io::BufReader::new(overlay))
+        .read_info()
+        .unwrap();
+    let mut rgb = vec![0; reader.output_buffer_size()];
+    let info = reader.next_frame(&mut rgb).unwrap();
+    assert_eq!((info.width, info.height), (SIDE as u32, SIDE as u32));
+    assert_eq!(info.color_type, png::ColorType::Rgb);
+    let at = |x: f64, y: f64| {
+        let i = 3 * (y.round() as usize * SIDE + x.round() as usize);
+        [rgb[i], rgb[i + 1], rgb[i + 2]]
+    };
+    let (cx, cy, r) = (
+        f64::from(f1.centre_x.unwrap()),
+        f64::from(f1.centre_y.unwrap()),
+        f64::from(f1.radius_px.unwrap()),
+    );
+    assert_eq!(at(cx, cy), replay::ESTIMATE_COLOUR);
+    assert_eq!(at(cx - r, cy), replay::ESTIMATE_COLOUR);
+    assert_eq!(at(cx, cy + r), replay::ESTIMATE_COLOUR);
+    let corner = at(2.0, 2.0);
+    assert_eq!(corner, [0, 0, 0], "sky stays black");
+    assert!(
+        !out.join("overlays/f4_black.png").exists(),
+        "no overlay without a result"
+    );
+
+    // The archive: every TM of the run, decodable, with one 220,1 per successful image whose
+    // values are the recorded ones.
+    let archive = out.join(replay::TM_ARCHIVE);
+    let packets = archive_packets(&archive);
+    let clamb: Vec<_> = packets
+        .iter()
+        .filter_map(|tm| match tm.report {
+            TmReport::Clamb(r) => Some(r),
+            _ => None,
+        })
+        .collect();
+    assert_eq!(clamb.len(), 3);
+    for (c, scene) in clamb.iter().zip(&SCENES) {
+        assert_eq!(
+            c.centre[0],
+            record(&records, &input, scene.file).centre_x.unwrap()
+        );
+    }
+    assert!(
+        packets
+            .iter()
+            .any(|tm| tm.header.message_type == MessageType::ARE_YOU_ALIVE_REPORT)
+    );
+    let failures = packets
+        .iter()
+        .filter(|tm| tm.header.message_type == MessageType::COMPLETION_FAILURE)
+        .count();
+    assert_eq!(failures, 1, "the blank frame's 1,8");
+
+    // Resume: nothing left to do; the failures are still reported in the summary.
+    let archive_len = std::fs::metadata(&archive).unwrap().len();
+    let again = replay::replay(&config).await.unwrap();
+    assert_eq!(
+        (again.processed, again.skipped, again.ok, again.failed),
+        (0, 5, 3, 2)
+    );
+    assert_eq!(lines(&out.join(replay::RESULTS_JSONL)), 5);
+    assert_eq!(
+        std::fs::metadata(&archive).unwrap().len(),
+        archive_len,
+        "no link opened"
+    );
+
+    // Retrying the failures appends their new records; the last record of an image wins.
+    let retry = ReplayConfig {
+        retry_failed: true,
+        ..config.clone()
+    };
+    let retried = replay::replay(&retry).await.unwrap();
+    assert_eq!(
+        (retried.processed, retried.skipped, retried.failed),
+        (2, 3, 2)
+    );
+    assert_eq!(lines(&out.join(replay::RESULTS_JSONL)), 7);
+    assert_eq!(
+        replay::load_results(&out.join(replay::RESULTS_JSONL))
+            .unwrap()
+            .len(),
+        5
+    );
+    assert!(
+        std::fs::metadata(&archive).unwrap().len() > archive_len,
+        "archive appended"
+    );
+    archive_packets(&archive);
+
+    ipu.shutdown();
+    ipu.stopped().await;
+}
+
+#[derive(Parser)]
+struct Cli {
+    #[command(flatten)]
+    replay: ipu_tools::cli::replay::Args,
+}
+
+fn cli(args: &[&str]) -> ipu_tools::cli::replay::Args {
+    Cli::try_parse_from(std::iter::once("replay").chain(args.iter().copied()))
+        .unwrap()
+        .replay
+}
+
+#[test]
+fn cli_uses_a_truth_file_and_exits_non_zero_when_an_image_fails() {
+    let runtime = tokio::runtime::Runtime::new().unwrap();
+    let ipu = runtime
+        .block_on(ipu_service::start_ipsw(&quiet_config()))
+        .unwrap();
+    let addr: SocketAddr = ipu.addrs.nominal;
+    let work = tempfile::tempdir().unwrap();
+    let input = work.path().join("campaign");
+    std::fs::create_dir(&input).unwrap();
+    let s = &SCENES[1];
+    let image = lambert_sphere(s.centre[0], s.centre[1], s.radius, s.sun, 220.0);
+    ipu_tools::imageio::write_png(&input.join("frame_001.png"), &image).unwrap();
+    // A campaign-style truth file, with the scene engineer's field names.
+    let truth = input.join(replay::FOLDER_TRUTH_FILE);
+    std::fs::write(
+        &truth,
+        serde_json::json!({"image": "frame_001.png", "sun_camera": s.sun,
+                           "didymos_centre_px": s.centre, "didymos_radius_px": s.radius})
+        .to_string(),
+    )
+    .unwrap();
+    let out = work.path().join("out");
+    let pattern: PathBuf = input.join("frame_*.png");
+    let (addr, out_s, pattern_s) = (
+        addr.to_string(),
+        out.display().to_string(),
+        pattern.display().to_string(),
+    );
+
+    let truth_s = truth.display().to_string();
+    ipu_tools::cli::replay::run(cli(&[
+        &pattern_s, "--ipu", &addr, "--out", &out_s, "--quiet", "--truth", &truth_s,
+    ]))
+    .expect("one good image: success");
+    let records = replay::load_results(&out.join(replay::RESULTS_JSONL)).unwrap();
+    assert_eq!(records.len(), 1);
+    assert_eq!(records[0].sun_source.as_deref(), Some("truth"));
+    assert_eq!(records[0].truth_radius_px, Some(s.radius));
+    let d = direct(&image, Some(s.sun.map(|v| f64::from(v as f32)))).unwrap();
+    assert_eq!(records[0].centre_x, Some(d.centre_x as f32));
+
+    // Centre of brightness is not in this IPU build: every image fails with the IPU's code.
+    let out_cob = work.path().join("out-cob").display().to_string();
+    let err = ipu_tools::cli::replay::run(cli(&[
+        &pattern_s,
+        "--ipu",
+        &addr,
+        "--out",
+        &out_cob,
+        "--quiet",
+        "--algorithm",
+        "cob",
+        "--sun",
+        "0,0,-1",
+    ]))
+    .expect_err("a failed image is a failed run");
+    assert_eq!(err.to_string(), "1 of 1 images failed");
+    let cob = replay::load_results(&Path::new(&out_cob).join(replay::RESULTS_JSONL)).unwrap();
+    assert_eq!(
+        cob[0].failure_code,
+        Some(FailureCode::AlgorithmFailure.value())
+    );
+    assert_eq!(cob[0].sun_source.as_deref(), Some("flag"));
+    assert_eq!(cob[0].sun, Some([0.0, 0.0, -1.0]));
+
+    ipu.shutdown();
+    runtime.block_on(ipu.stopped());
+}
