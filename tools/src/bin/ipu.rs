@@ -26,6 +26,8 @@ enum Command {
     Scene(cli::scene::Args),
     /// Evaluate an algorithm over a scenario: the paper's tables, plots and a CSV.
     Campaign(cli::campaign::Args),
+    /// Replay downlinked images through a running IPU and collect its reports.
+    Replay(cli::replay::Args),
 }
 
 fn main() -> ExitCode {
@@ -35,6 +37,7 @@ fn main() -> ExitCode {
         Command::Process(args) => cli::process::run(&args),
         Command::Scene(args) => cli::scene::run(args).map(|()| ExitCode::SUCCESS),
         Command::Campaign(args) => cli::campaign::run(args).map(|()| ExitCode::SUCCESS),
+        Command::Replay(args) => cli::replay::run(args).map(|()| ExitCode::SUCCESS),
     };
     match result {
         Ok(code) => code,
