@@ -406,9 +406,10 @@ fn cli_uses_a_truth_file_and_exits_non_zero_when_an_image_fails() {
     let d = direct(&image, Some(s.sun.map(|v| f64::from(v as f32)))).unwrap();
     assert_eq!(records[0].centre_x, Some(d.centre_x as f32));
 
-    // Centre of brightness is not in this IPU build: every image fails with the IPU's code.
+    // Centre of brightness through the same IPU, with the frame's sun vector given as a flag.
     let out_cob = work.path().join("out-cob").display().to_string();
-    let err = ipu_tools::cli::replay::run(cli(&[
+    let sun_arg = format!("{},{},{}", s.sun[0], s.sun[1], s.sun[2]);
+    ipu_tools::cli::replay::run(cli(&[
         &pattern_s,
         "--ipu",
         &addr,
@@ -418,17 +419,19 @@ fn cli_uses_a_truth_file_and_exits_non_zero_when_an_image_fails() {
         "--algorithm",
         "cob",
         "--sun",
-        "0,0,-1",
+        &sun_arg,
     ]))
-    .expect_err("a failed image is a failed run");
-    assert_eq!(err.to_string(), "1 of 1 images failed");
+    .expect("centre of brightness succeeds");
     let cob = replay::load_results(&Path::new(&out_cob).join(replay::RESULTS_JSONL)).unwrap();
-    assert_eq!(
-        cob[0].failure_code,
-        Some(FailureCode::AlgorithmFailure.value())
-    );
+    assert_eq!(cob[0].failure_code, None);
     assert_eq!(cob[0].sun_source.as_deref(), Some("flag"));
-    assert_eq!(cob[0].sun, Some([0.0, 0.0, -1.0]));
+    let (cx, cy) = (cob[0].centre_x.unwrap(), cob[0].centre_y.unwrap());
+    assert!(
+        (cx - d.centre_x as f32).abs() < 1.0 && (cy - d.centre_y as f32).abs() < 1.0,
+        "centre of brightness ({cx}, {cy}) against CLAMB ({}, {})",
+        d.centre_x,
+        d.centre_y
+    );
 
     ipu.shutdown();
     runtime.block_on(ipu.stopped());

@@ -97,7 +97,12 @@ impl Estimator for ClambEstimator {
     fn estimate(&mut self, frame: &FrameInput) -> Result<Estimate, String> {
         let (w, h) = (frame.image.width(), frame.image.height());
         if self.clamb.as_ref().is_none_or(|c| c.size() != (w, h)) {
-            let calibration = if self.calibration.bias.as_ref().is_some_and(|b| b.len() != w * h) {
+            let calibration = if self
+                .calibration
+                .bias
+                .as_ref()
+                .is_some_and(|b| b.len() != w * h)
+            {
                 clamb_core::Calibration::identity()
             } else {
                 self.calibration.clone()

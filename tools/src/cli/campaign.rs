@@ -111,7 +111,11 @@ fn run_one(args: RunArgs) -> anyhow::Result<()> {
             let generator = SceneGenerator::new(args.scene.config()?)?;
             let focal = generator.config().camera.focal_px;
             let calibration = clamb_calibration(generator.calibration());
-            (FrameSource::Generated(Box::new(generator)), focal, calibration)
+            (
+                FrameSource::Generated(Box::new(generator)),
+                focal,
+                calibration,
+            )
         }
     };
     let clamb = |mode| {

@@ -44,7 +44,10 @@ async fn demo(args: Args) -> anyhow::Result<()> {
     let total = scene.frame_count();
     let mut obc = IpuClient::connect(ipu.addrs.nominal).await?;
     let ping = obc.ping().await?;
-    println!("ping: 17,1 -> 1,1 17,2 1,7 in {:.2} ms", ping.as_secs_f64() * 1e3);
+    println!(
+        "ping: 17,1 -> 1,1 17,2 1,7 in {:.2} ms",
+        ping.as_secs_f64() * 1e3
+    );
     println!(
         "\nCLAMB on the close fly-by ({} of {total} frames, 1020 x 1020 8-bit, sun vector from the \
          scenario):\n",
@@ -109,11 +112,22 @@ async fn demo(args: Args) -> anyhow::Result<()> {
             f64::from(r.processing_time_us) / 1e3,
             result.round_trip.as_secs_f64() * 1e3,
         );
-        tracing::debug!(index, upload_ms = upload.as_secs_f64() * 1e3, "frame uploaded");
+        tracing::debug!(
+            index,
+            upload_ms = upload.as_secs_f64() * 1e3,
+            "frame uploaded"
+        );
     }
-    println!("\nworst centre error: {worst:.2} px (the paper's mean was 13.4 px in x, 7.6 px in y)");
+    println!(
+        "\nworst centre error: {worst:.2} px (the paper's mean was 13.4 px in x, 7.6 px in y)"
+    );
     let hk = obc
-        .execute(&Telecommand::HkOneShot { structure_ids: vec![1] }, DEFAULT_TIMEOUT)
+        .execute(
+            &Telecommand::HkOneShot {
+                structure_ids: vec![1],
+            },
+            DEFAULT_TIMEOUT,
+        )
         .await?
         .into_result()?;
     if let Some(TmReport::Housekeeping(s)) = hk.reports.first().map(|tm| &tm.report) {
