@@ -3,4 +3,5 @@
 pub mod campaign;
 pub mod demo;
 pub mod process;
+pub mod replay;
 pub mod scene;
