@@ -192,7 +192,11 @@ async fn replay_matches_direct_clamb_reports_failures_and_resumes() {
         assert_eq!(r.coarse_radius_px, Some(d.coarse_radius_px as f32));
         assert_eq!(r.range_m, Some(d.range_m as f32));
         assert_eq!(r.peak_correlation, Some(d.peak_correlation as f32));
-        assert_eq!(r.validity, Some(d.flags));
+        // The 220,1 carries the ICD validity bits (docs/icd.md 3.6), mapped from CLAMB's flags.
+        assert_eq!(
+            r.validity.map(|v| v & pus::tm::validity::CENTRE_VALID != 0),
+            Some(d.valid())
+        );
         assert_eq!((r.width, r.height), (Some(SIDE), Some(SIDE)));
     }
     // Against the analytic truth (sun given): within a tenth of the radius (CLAMB's bias lies
