@@ -324,10 +324,9 @@ where
                     Ok(()) => {
                         let accepted = self.accept(route, &header);
                         self.params = Arc::new(next);
-                        self.reassembler = Reassembler::new(ReassemblyConfig {
-                            timeout_ms: u64::from(next.transfer_timeout_ms),
-                            ..*self.reassembler.config()
-                        });
+                        // Uploads in progress go on under the new timeout.
+                        self.reassembler
+                            .set_timeout_ms(u64::from(next.transfer_timeout_ms));
                         let count = u16::try_from(values.len()).unwrap_or(u16::MAX);
                         self.emit_event(Event::ParameterChanged { count });
                         self.sink.send_opt(route, accepted.complete());

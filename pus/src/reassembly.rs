@@ -120,6 +120,11 @@ impl Reassembler {
         &self.config
     }
 
+    /// Changes the timeout between parts (ST[20] parameter); transfers in progress keep going.
+    pub fn set_timeout_ms(&mut self, timeout_ms: u64) {
+        self.config.timeout_ms = timeout_ms;
+    }
+
     /// Transfers in progress.
     pub fn in_progress(&self) -> usize {
         self.transfers.len()
