@@ -16,37 +16,11 @@ async fn a_python_spacepackets_client_is_served() {
     let ipu = start_ipu().await;
     let script = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("python/service_client.py");
     let port = ipu.addrs.nominal.port().to_string();
-    let output = tokio::process::Command::new("python3")
-        .arg(&script)
-        .arg(&port)
-        .output()
-        .await;
-    let output = match output {
-        Ok(o) => o,
-        Err(e) => {
-            assert!(
-                std::env::var_os("CI").is_none(),
-                "python3 not runnable in CI: {e}"
-            );
-            eprintln!("NOTE: python3 not found ({e}); the service interop test did not run");
-            return;
-        }
-    };
-    if output.status.code() == Some(3) {
-        let why = String::from_utf8_lossy(&output.stderr);
-        assert!(
-            std::env::var_os("CI").is_none(),
-            "Python module missing in CI: {why}"
-        );
-        eprintln!("NOTE: {why}; pip install -r tests/python/requirements.txt to run this test");
+    let run =
+        tokio::task::spawn_blocking(move || ipu_tools::interop::run_python_json(&script, &[&port]));
+    let Some(result) = run.await.expect("the script runner does not panic") else {
         return;
-    }
-    assert!(
-        output.status.success(),
-        "script failed: {}",
-        String::from_utf8_lossy(&output.stderr)
-    );
-    let result: Value = serde_json::from_slice(&output.stdout).expect("one JSON object");
+    };
     let pairs = |v: &Value| -> Vec<(u64, u64)> {
         v.as_array()
             .unwrap()

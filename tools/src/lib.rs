@@ -4,5 +4,6 @@ pub mod campaign;
 pub mod cli;
 pub mod client;
 pub mod imageio;
+pub mod interop;
 pub mod replay;
 pub mod scene;

@@ -11,7 +11,6 @@ use clamb_core::GrayImage;
 use ipu_service::ServiceConfig;
 use ipu_tools::replay::{self, ReplayConfig, SunChoice};
 use pus::tm::parse_tm;
-use serde_json::Value;
 
 /// A lit disc (uniform 200 DN) of radius `r` at (`cx`, `cy`) on a 128 x 128 black sky.
 fn disc(cx: f64, cy: f64, r: f64) -> GrayImage {
@@ -50,36 +49,10 @@ async fn the_tm_archive_is_read_by_spacepackets_and_ccsdspy() {
 
     let archive = out.join(replay::TM_ARCHIVE);
     let script = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("scripts/read_tm_archive.py");
-    let output = match std::process::Command::new("python3")
-        .arg(&script)
-        .arg(&archive)
-        .output()
-    {
-        Ok(o) => o,
-        Err(e) => {
-            assert!(
-                std::env::var_os("CI").is_none(),
-                "python3 not runnable in CI: {e}"
-            );
-            eprintln!("NOTE: python3 not found ({e}); the archive interop test did not run");
-            return;
-        }
-    };
-    if output.status.code() == Some(3) {
-        let why = String::from_utf8_lossy(&output.stderr);
-        assert!(
-            std::env::var_os("CI").is_none(),
-            "Python module missing in CI: {why}"
-        );
-        eprintln!("NOTE: {why}; pip install -r tests/python/requirements.txt to run this test");
+    let archive_arg = archive.display().to_string();
+    let Some(decoded) = ipu_tools::interop::run_python_json(&script, &[&archive_arg]) else {
         return;
-    }
-    assert!(
-        output.status.success(),
-        "script failed: {}",
-        String::from_utf8_lossy(&output.stderr)
-    );
-    let decoded: Value = serde_json::from_slice(&output.stdout).expect("one JSON object");
+    };
 
     // Our own walk of the file.
     let bytes = std::fs::read(&archive).unwrap();
