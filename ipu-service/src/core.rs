@@ -16,6 +16,7 @@ use pus::events::{Event, FramingReason};
 use pus::hk::{IpuStatus, Link, Mode};
 use pus::ids::{Algorithm, FailureCode, HK_STRUCTURE_IPU_STATUS};
 use pus::image_record::{ImageRecord, PixelFormat};
+use pus::packet::RequestId;
 use pus::params::{ParamError, ParamId, Parameters};
 use pus::reassembly::{PartOutcome, Reassembler, ReassemblyConfig};
 use pus::tc::{ParsedTc, TcHeader, Telecommand, parse_tc};
@@ -210,13 +211,17 @@ where
 
     fn on_tc(&mut self, link: LinkId, ParsedTc { header, command }: ParsedTc) {
         let route = Route::ReplyTo(link);
-        tracing::debug!(
+        // Every line logged while this TC is handled carries its identity.
+        let _span = tracing::info_span!(
+            "tc",
             %link,
             apid = header.apid,
             seq = header.sequence_count,
             message_type = %header.message_type,
-            "TC"
-        );
+            image_id = command.image_id(),
+        )
+        .entered();
+        tracing::debug!("TC");
         match command {
             Telecommand::Ping => {
                 let accepted = self.accept(route, &header);
@@ -501,10 +506,12 @@ where
                     return;
                 };
                 let route = Route::ReplyTo(job.link);
+                let _span = request_span(started.request_id(), job.image_id).entered();
                 self.counters.last_processing_time_us =
                     u32::try_from(elapsed.as_micros()).unwrap_or(u32::MAX);
                 match (outcome, job.cancelled_for) {
                     (Ok(report), None) => {
+                        info!(elapsed_us = elapsed.as_micros(), "processing completed");
                         self.counters.requests_done += 1;
                         let destination_id = job.destination_id;
                         self.sink.send(
@@ -527,7 +534,7 @@ where
                             ProcessFailure::Algorithm { reason } => reason,
                             ProcessFailure::Cancelled => 0,
                         };
-                        warn!(image_id = job.image_id, reason, "processing failed");
+                        warn!(reason, "processing failed");
                         self.emit_event(Event::ProcessingFailed {
                             image_id: job.image_id,
                             code: FailureCode::AlgorithmFailure,
@@ -579,7 +586,8 @@ where
                 continue;
             };
             let deadline_ms = self.params.deadline_ms;
-            warn!(image_id = job.image_id, deadline_ms, "deadline exceeded");
+            let _span = request_span(started.request_id(), job.image_id).entered();
+            warn!(deadline_ms, "deadline exceeded");
             self.counters.requests_failed += 1;
             self.emit_event(Event::DeadlineExceeded {
                 image_id: job.image_id,
@@ -808,6 +816,16 @@ fn image_from_record(record: ImageRecord) -> Result<GrayImage, FailureNotice> {
         declared: u32::try_from(record.header.record_len()).unwrap_or(u32::MAX),
         received: u32::try_from(record.pixels.len()).unwrap_or(u32::MAX),
     })
+}
+
+/// The span of a processing request after its TC was handled: the fields of the TC's own span.
+fn request_span(request: RequestId, image_id: u16) -> tracing::Span {
+    tracing::info_span!(
+        "request",
+        apid = request.apid(),
+        seq = request.sequence_count(),
+        image_id
+    )
 }
 
 #[cfg(test)]

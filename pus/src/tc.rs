@@ -141,6 +141,21 @@ impl Telecommand {
         }
     }
 
+    /// The image record the command names (the transaction ID of an uplink part), if any.
+    pub fn image_id(&self) -> Option<u16> {
+        match self {
+            Self::ProcessImage { image_id, .. } | Self::DeleteImage { image_id } => Some(*image_id),
+            Self::LargeUplinkPart { transaction_id, .. } => Some(*transaction_id),
+            Self::Ping
+            | Self::HkEnablePeriodic { .. }
+            | Self::HkDisablePeriodic { .. }
+            | Self::HkOneShot { .. }
+            | Self::AbortProcessing
+            | Self::ReportParameters { .. }
+            | Self::SetParameters { .. } => None,
+        }
+    }
+
     /// Appends the application data field.
     pub fn write_app_data(&self, out: &mut Vec<u8>) {
         fn ids16(out: &mut Vec<u8>, ids: &[u16]) {

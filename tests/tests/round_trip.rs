@@ -134,3 +134,78 @@ async fn sixteen_bit_images_and_replacement_under_the_same_id() {
     ipu.shutdown();
     ipu.stopped().await;
 }
+
+#[tokio::test]
+async fn a_parameter_set_mid_upload_keeps_the_transfer_and_changes_the_next_request() {
+    let ipu = start_ipu().await;
+    let mut obc = nominal(&ipu).await;
+    let sun = sun_at(45.0, 120.0);
+    let image = lambert_sphere(512, 512, 250.4, 270.7, 90.0, sun, 200.0);
+    let parts = ipu_tools::client::image_parts(9, &image, pus::time::CucTime::new(0, 0), 16 * 1024)
+        .unwrap();
+    assert!(parts.len() >= 4, "the upload spans several parts");
+    let (first, rest) = parts.split_at(parts.len() / 2);
+    for part in first {
+        obc.execute(part, WAIT)
+            .await
+            .unwrap()
+            .into_result()
+            .unwrap();
+    }
+
+    // Between two parts: a new transfer timeout and a new bright-pixel threshold.
+    let set = pus::tc::Telecommand::SetParameters {
+        values: vec![
+            (
+                pus::params::ParamId::TransferTimeoutMs,
+                pus::params::ParamValue::U32(20_000),
+            ),
+            (
+                pus::params::ParamId::BrightPixelThreshold,
+                pus::params::ParamValue::U16(120),
+            ),
+        ],
+    };
+    obc.execute(&set, WAIT)
+        .await
+        .unwrap()
+        .into_result()
+        .unwrap();
+    for part in rest {
+        obc.execute(part, WAIT)
+            .await
+            .unwrap()
+            .into_result()
+            .unwrap();
+    }
+    let result = obc
+        .process(ProcessRequest::clamb(9, sun_f32(sun)))
+        .await
+        .expect("the image was stored whole");
+    let TmReport::Clamb(report) = result.report else {
+        panic!("expected a CLAMB report, got {:?}", result.report);
+    };
+
+    let direct = |threshold: f64| {
+        let config = ClambConfig {
+            bright_threshold: threshold,
+            ..ClambConfig::default()
+        };
+        Clamb::new(&config, 512, 512)
+            .unwrap()
+            .process(
+                &image,
+                Some(clamb_core::Vec3::new(sun[0], sun[1], sun[2])),
+                &CancelToken::new(),
+            )
+            .unwrap()
+    };
+    let (new, old) = (
+        direct(120.0),
+        direct(ClambConfig::default().bright_threshold),
+    );
+    assert_ne!(new.coarse_radius_px, old.coarse_radius_px);
+    assert_eq!(report.coarse_radius, new.coarse_radius_px as f32);
+    ipu.shutdown();
+    ipu.stopped().await;
+}
