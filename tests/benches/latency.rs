@@ -162,7 +162,12 @@ fn percentiles(bench: &mut Bench) {
     );
 }
 
-criterion_group!(benches, latency);
+criterion_group! {
+    name = benches;
+    // No plots: the machine has no fonts for criterion's plotters backend.
+    config = Criterion::default().without_plots();
+    targets = latency
+}
 
 fn main() {
     benches();
