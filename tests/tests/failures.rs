@@ -213,19 +213,11 @@ async fn a_stalled_transfer_times_out_with_an_unsolicited_13_16() {
     let set = Telecommand::SetParameters {
         values: vec![(ParamId::TransferTimeoutMs, ParamValue::U32(200))],
     };
-    obc.execute(&set, WAIT)
-        .await
-        .unwrap()
-        .into_result()
-        .unwrap();
+    execute_ok(&mut obc, &set).await;
     obc.drain_pending();
     let image = lambert_sphere(100, 100, 50.0, 50.0, 20.0, sun_at(30.0, 0.0), 200.0);
     let parts = image_parts(4, &image, CucTime::new(0, 0), 4_000).unwrap();
-    obc.execute(&parts[0], WAIT)
-        .await
-        .unwrap()
-        .into_result()
-        .unwrap();
+    execute_ok(&mut obc, &parts[0]).await;
     let abort = obc
         .wait_for(WAIT, |tm| {
             tm.header.message_type == MessageType::LARGE_UPLINK_ABORT
@@ -347,11 +339,7 @@ async fn blank_image_deadline_and_abort_fail_the_request_and_leave_the_ipu_healt
     let set = Telecommand::SetParameters {
         values: vec![(ParamId::DeadlineMs, ParamValue::U32(100))],
     };
-    obc.execute(&set, WAIT)
-        .await
-        .unwrap()
-        .into_result()
-        .unwrap();
+    execute_ok(&mut obc, &set).await;
     let v = obc
         .execute(&ProcessRequest::clamb(2, sun_f32(sun)).telecommand(), WAIT)
         .await
@@ -370,11 +358,7 @@ async fn blank_image_deadline_and_abort_fail_the_request_and_leave_the_ipu_healt
     let set = Telecommand::SetParameters {
         values: vec![(ParamId::DeadlineMs, ParamValue::U32(48_000))],
     };
-    obc.execute(&set, WAIT)
-        .await
-        .unwrap()
-        .into_result()
-        .unwrap();
+    execute_ok(&mut obc, &set).await;
     let running = obc
         .send(&ProcessRequest::clamb(2, sun_f32(sun)).telecommand())
         .await
@@ -387,11 +371,7 @@ async fn blank_image_deadline_and_abort_fail_the_request_and_leave_the_ipu_healt
     })
     .await
     .unwrap();
-    obc.execute(&Telecommand::AbortProcessing, WAIT)
-        .await
-        .unwrap()
-        .into_result()
-        .unwrap();
+    execute_ok(&mut obc, &Telecommand::AbortProcessing).await;
     let v = obc.follow(running, WAIT).await.unwrap();
     assert_eq!(
         v.outcome,
@@ -415,12 +395,7 @@ async fn invalid_parameter_sets_change_nothing() {
     let report_all = Telecommand::ReportParameters {
         ids: vec![ParamId::RadiusFactorCount, ParamId::DeadlineMs],
     };
-    let before = obc
-        .execute(&report_all, WAIT)
-        .await
-        .unwrap()
-        .into_result()
-        .unwrap();
+    let before = execute_ok(&mut obc, &report_all).await;
 
     // One good value and one out of range: the whole TC is rejected.
     let set = Telecommand::SetParameters {
@@ -434,29 +409,15 @@ async fn invalid_parameter_sets_change_nothing() {
         v.outcome,
         ipu_tools::client::Outcome::Rejected(FailureNotice::ParameterOutOfRange { .. })
     ));
-    let after = obc
-        .execute(&report_all, WAIT)
-        .await
-        .unwrap()
-        .into_result()
-        .unwrap();
+    let after = execute_ok(&mut obc, &report_all).await;
     assert_eq!(before.reports[0].report, after.reports[0].report);
 
     // A good set changes exactly what it names.
     let set = Telecommand::SetParameters {
         values: vec![(ParamId::DeadlineMs, ParamValue::U32(20_000))],
     };
-    obc.execute(&set, WAIT)
-        .await
-        .unwrap()
-        .into_result()
-        .unwrap();
-    let after = obc
-        .execute(&report_all, WAIT)
-        .await
-        .unwrap()
-        .into_result()
-        .unwrap();
+    execute_ok(&mut obc, &set).await;
+    let after = execute_ok(&mut obc, &report_all).await;
     let TmReport::ParameterReport(values) = &after.reports[0].report else {
         panic!()
     };

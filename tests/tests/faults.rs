@@ -30,12 +30,7 @@ async fn nominal_link_lost_mid_upload_the_redundant_link_finishes_it() {
     let image = lambert_sphere(1020, 1020, cx, cy, r, sun, 210.0);
     let parts = image_parts(6, &image, CucTime::new(0, 0), 65_280).unwrap();
     for part in &parts[..7] {
-        nominal_obc
-            .execute(part, WAIT)
-            .await
-            .unwrap()
-            .into_result()
-            .unwrap();
+        execute_ok(&mut nominal_obc, part).await;
     }
     // Part 8 goes out and the link dies before its verification is read.
     let in_flight = nominal_obc.send(&parts[7]).await.unwrap();
@@ -62,11 +57,7 @@ async fn nominal_link_lost_mid_upload_the_redundant_link_finishes_it() {
             .is_err();
     let rest = if restart { &parts[..] } else { &parts[8..] };
     for part in rest {
-        obc.execute(part, WAIT)
-            .await
-            .unwrap()
-            .into_result()
-            .unwrap();
+        execute_ok(&mut obc, part).await;
     }
     let result = obc
         .process(ProcessRequest::clamb(6, sun_f32(sun)))

@@ -146,11 +146,7 @@ async fn a_parameter_set_mid_upload_keeps_the_transfer_and_changes_the_next_requ
     assert!(parts.len() >= 4, "the upload spans several parts");
     let (first, rest) = parts.split_at(parts.len() / 2);
     for part in first {
-        obc.execute(part, WAIT)
-            .await
-            .unwrap()
-            .into_result()
-            .unwrap();
+        execute_ok(&mut obc, part).await;
     }
 
     // Between two parts: a new transfer timeout and a new bright-pixel threshold.
@@ -166,17 +162,9 @@ async fn a_parameter_set_mid_upload_keeps_the_transfer_and_changes_the_next_requ
             ),
         ],
     };
-    obc.execute(&set, WAIT)
-        .await
-        .unwrap()
-        .into_result()
-        .unwrap();
+    execute_ok(&mut obc, &set).await;
     for part in rest {
-        obc.execute(part, WAIT)
-            .await
-            .unwrap()
-            .into_result()
-            .unwrap();
+        execute_ok(&mut obc, part).await;
     }
     let result = obc
         .process(ProcessRequest::clamb(9, sun_f32(sun)))

@@ -65,9 +65,14 @@ impl Harness {
         let client = SpwClient::connect(addr, ClientConfig::default())
             .await
             .unwrap();
+        self.wait_up(link).await;
+        client
+    }
+
+    /// Waits until `link` reports up (a client connected to it).
+    async fn wait_up(&mut self, link: LinkId) {
         self.wait_event(|e| matches!(e, LinkEvent::Up { link: l, .. } if *l == link))
             .await;
-        client
     }
 
     /// Reads events until one matches; returns it.
@@ -670,16 +675,7 @@ async fn raw_ccsds_port_carries_tc_and_tm_without_spacewire_framing() {
     let mut ipu = Harness::default().await;
     let raw_addr = ipu.addrs.raw_ccsds.expect("raw port enabled");
     let mut ground = RawCcsdsClient::connect(raw_addr).await.unwrap();
-    ipu.wait_event(|e| {
-        matches!(
-            e,
-            LinkEvent::Up {
-                link: LinkId::RawCcsds,
-                ..
-            }
-        )
-    })
-    .await;
+    ipu.wait_up(LinkId::RawCcsds).await;
     let mut nominal = ipu.connect(LinkId::Nominal).await;
     let tc = space_packet(4, 40);
     ground.send_packet(tc.clone()).await.unwrap();
@@ -741,16 +737,7 @@ async fn raw_port_closes_on_a_stream_it_cannot_split() {
     let mut ipu = Harness::default().await;
     let raw_addr = ipu.addrs.raw_ccsds.expect("raw port enabled");
     let mut stream = TcpStream::connect(raw_addr).await.unwrap();
-    ipu.wait_event(|e| {
-        matches!(
-            e,
-            LinkEvent::Up {
-                link: LinkId::RawCcsds,
-                ..
-            }
-        )
-    })
-    .await;
+    ipu.wait_up(LinkId::RawCcsds).await;
     // Packet version number 1 in the first three bits: not a CCSDS space packet.
     stream
         .write_all(&[0x20, 0x65, 0xC0, 0, 0, 1, 0, 0])

@@ -45,6 +45,18 @@ pub async fn connect(addr: std::net::SocketAddr) -> IpuClient {
     client
 }
 
+/// Runs `command` to its end and returns its verification; panics unless it completed.
+pub async fn execute_ok(
+    obc: &mut IpuClient,
+    command: &pus::tc::Telecommand,
+) -> ipu_tools::client::Verification {
+    obc.execute(command, WAIT)
+        .await
+        .expect("the IPU answers")
+        .into_result()
+        .unwrap_or_else(|e| panic!("{} did not complete: {e}", command.message_type()))
+}
+
 /// A Lambertian sphere of `radius` px centred at (`cx`, `cy`) lit from `sun` (unit vector from the
 /// body to the Sun, camera frame), `peak` DN at normal incidence, 4 x 4 supersampled, on a black sky.
 pub fn lambert_sphere(
