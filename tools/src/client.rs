@@ -125,6 +125,29 @@ impl ProcessRequest {
         }
     }
 
+    /// Centre of brightness with masking on `target`; an all-zero `sun` asks for no phase
+    /// correction.
+    pub fn cob(image_id: u16, target: Target, sun: [f32; 3]) -> Self {
+        Self {
+            image_id,
+            algorithm: Algorithm::CentreOfBrightness,
+            target,
+            sun,
+            reference_image_id: 0,
+        }
+    }
+
+    /// KLT: the features of the stored image `reference_image_id` tracked into `image_id`.
+    pub fn klt(image_id: u16, reference_image_id: u16) -> Self {
+        Self {
+            image_id,
+            algorithm: Algorithm::Klt,
+            target: Target::Didymos,
+            sun: [0.0; 3],
+            reference_image_id,
+        }
+    }
+
     /// The 8,1 TC of this request.
     pub fn telecommand(&self) -> Telecommand {
         Telecommand::ProcessImage {

@@ -7,7 +7,9 @@
 //! illumination (ICD section 4, "sun direction"). The results are appended to `results.jsonl` one
 //! line per image, so an interrupted replay resumes where it stopped; `results.csv`, `errors.md` and
 //! the overlays (estimated centre and circle on the frame, as the paper's Figure 11) are written from
-//! it. `tm-archive.bin` holds every TM packet as received: raw CCSDS space packets, back to back
+//! it. KLT (TM 220,3) tracks every image against one reference image, uploaded once at the start of
+//! each run under its own image ID (not against the previous image: a fixed reference keeps every
+//! result independent of the replay order and of resumption). `tm-archive.bin` holds every TM packet as received: raw CCSDS space packets, back to back
 //! (CCSDS 133.0-B-2), readable by any CCSDS tool. The file formats are documented in `docs/replay.md`.
 
 use std::collections::{HashMap, HashSet};
@@ -56,6 +58,14 @@ pub enum ReplayError {
     NoImages,
     #[error("the IPU link failed: {0}")]
     Link(#[from] ClientError),
+    #[error("a KLT replay needs a reference image (--reference)")]
+    NoReference,
+    #[error("a reference image applies to KLT only")]
+    ReferenceWithoutKlt,
+    #[error("the reference image ID {0} is the ID every image is uploaded under")]
+    ReferenceIdClash(u16),
+    #[error("reference image {path}: {reason}")]
+    Reference { path: PathBuf, reason: String },
 }
 
 fn io_error(path: &Path) -> impl FnOnce(std::io::Error) -> ReplayError + '_ {
@@ -98,6 +108,9 @@ pub struct ReplayConfig {
     pub timeout: Duration,
     /// Draws a progress bar on a terminal.
     pub progress: bool,
+    /// KLT only: the image every image is tracked against, and the image ID it is stored under.
+    pub reference: Option<PathBuf>,
+    pub reference_image_id: u16,
 }
 
 impl ReplayConfig {
@@ -116,6 +129,8 @@ impl ReplayConfig {
             retry_failed: false,
             timeout: crate::client::DEFAULT_TIMEOUT,
             progress: false,
+            reference: None,
+            reference_image_id: 2,
         }
     }
 }
@@ -162,6 +177,15 @@ pub struct ReplayRecord {
     pub peak_correlation: Option<f32>,
     pub lit_pixels: Option<u32>,
     pub masked_pixels: Option<u32>,
+    /// KLT: the reference image (path as given) and its image ID, the features of TM 220,3 as
+    /// `[x_ref, y_ref, x, y, quality]`, their count and mean displacement (current minus
+    /// reference, px).
+    pub reference: Option<String>,
+    pub reference_image_id: Option<u16>,
+    pub features_tracked: Option<u16>,
+    pub mean_dx: Option<f64>,
+    pub mean_dy: Option<f64>,
+    pub features: Option<Vec<[f32; 5]>>,
     pub processing_time_us: Option<u32>,
     pub round_trip_ms: Option<f64>,
     /// Failures: the step (`read`, `upload`, `process`), the IPU's failure code (ICD section 3,
@@ -382,6 +406,16 @@ pub async fn replay(config: &ReplayConfig) -> Result<ReplaySummary, ReplayError>
     if config.images.is_empty() {
         return Err(ReplayError::NoImages);
     }
+    match (config.algorithm, &config.reference) {
+        (Algorithm::Klt, None) => return Err(ReplayError::NoReference),
+        (Algorithm::Klt, Some(_)) if config.reference_image_id == config.image_id => {
+            return Err(ReplayError::ReferenceIdClash(config.reference_image_id));
+        }
+        (Algorithm::Clamb | Algorithm::CentreOfBrightness, Some(_)) => {
+            return Err(ReplayError::ReferenceWithoutKlt);
+        }
+        _ => {}
+    }
     let out = &config.out;
     let overlays = out.join(OVERLAYS_DIR);
     std::fs::create_dir_all(&overlays).map_err(io_error(&overlays))?;
@@ -424,12 +458,17 @@ pub async fn replay(config: &ReplayConfig) -> Result<ReplaySummary, ReplayError>
         ipu.set_timeout(config.timeout);
         ipu.ping().await?;
         ipu.drain_pending();
+        let reference = match &config.reference {
+            Some(path) => Some(upload_reference(&mut ipu, config, path).await?),
+            None => None,
+        };
 
         let bar = progress_bar(config.progress, todo.len());
         for path in todo {
             let name = path.display().to_string();
             bar.set_message(name.clone());
-            let record = replay_one(&mut ipu, config, path, &truth, &overlays).await?;
+            let record =
+                replay_one(&mut ipu, config, path, reference.as_ref(), &truth, &overlays).await?;
             if !record.is_ok() {
                 bar.suspend(|| eprintln!("{}", record.failure_line()));
             }
@@ -481,12 +520,31 @@ fn write_file(path: &Path, text: &str) -> Result<(), ReplayError> {
     std::fs::write(path, text).map_err(io_error(path))
 }
 
+/// Reads the KLT reference image and stores it in the IPU under `config.reference_image_id`.
+async fn upload_reference(
+    ipu: &mut IpuClient,
+    config: &ReplayConfig,
+    path: &Path,
+) -> Result<GrayImage, ReplayError> {
+    let fail = |reason: String| ReplayError::Reference {
+        path: path.to_path_buf(),
+        reason,
+    };
+    let image = imageio::read_image(path, config.raw_size).map_err(|e| fail(e.to_string()))?;
+    match ipu.upload_image(config.reference_image_id, &image).await {
+        Ok(_) => Ok(image),
+        Err(e @ (ClientError::Closed | ClientError::Archive(_))) => Err(e.into()),
+        Err(e) => Err(fail(format!("upload refused: {e}"))),
+    }
+}
+
 /// One image: read, upload, process, overlay. Failures of this image become its record; only a
-/// lost link is an error.
+/// lost link is an error. `reference` is the KLT reference image already stored in the IPU.
 async fn replay_one(
     ipu: &mut IpuClient,
     config: &ReplayConfig,
     path: &Path,
+    reference: Option<&GrayImage>,
     truth: &HashMap<String, ImageMeta>,
     overlays: &Path,
 ) -> Result<ReplayRecord, ReplayError> {
@@ -540,6 +598,20 @@ async fn replay_one(
     };
     record.width = Some(image.width());
     record.height = Some(image.height());
+    if let (Some(reference), Some(reference_path)) = (reference, &config.reference) {
+        record.reference = Some(reference_path.display().to_string());
+        record.reference_image_id = Some(config.reference_image_id);
+        if (reference.width(), reference.height()) != (image.width(), image.height()) {
+            let detail = format!(
+                "image is {} x {}, reference image is {} x {}: KLT tracks images of one size",
+                image.width(),
+                image.height(),
+                reference.width(),
+                reference.height()
+            );
+            return Ok(local_failure(record, detail));
+        }
+    }
 
     if let Err(e) = ipu.upload_image(config.image_id, &image).await {
         return ipu_failure(record, "upload", e);
@@ -549,7 +621,10 @@ async fn replay_one(
         algorithm: config.algorithm,
         target: config.target,
         sun,
-        reference_image_id: 0,
+        reference_image_id: match config.algorithm {
+            Algorithm::Klt => config.reference_image_id,
+            Algorithm::Clamb | Algorithm::CentreOfBrightness => 0,
+        },
     };
     let result = match ipu.process(request).await {
         Ok(result) => result,
@@ -573,6 +648,25 @@ async fn replay_one(
             record.centre_y = Some(r.centre[1]);
             record.lit_pixels = Some(r.lit_pixels);
             record.masked_pixels = Some(r.masked_pixels);
+            record.processing_time_us = Some(r.processing_time_us);
+        }
+        TmReport::Klt(r) => {
+            record.validity = Some(r.validity);
+            record.features_tracked = u16::try_from(r.features.len()).ok();
+            if !r.features.is_empty() {
+                let n = r.features.len() as f64;
+                let sum = |d: fn(&pus::tm::KltFeature) -> f32| {
+                    r.features.iter().map(|f| f64::from(d(f))).sum::<f64>() / n
+                };
+                record.mean_dx = Some(sum(|f| f.x - f.x_ref));
+                record.mean_dy = Some(sum(|f| f.y - f.y_ref));
+            }
+            record.features = Some(
+                r.features
+                    .iter()
+                    .map(|f| [f.x_ref, f.y_ref, f.x, f.y, f.quality])
+                    .collect(),
+            );
             record.processing_time_us = Some(r.processing_time_us);
         }
         other => {
@@ -726,7 +820,7 @@ impl Canvas {
 }
 
 /// The CSV columns, in order; `results.csv` has this header line.
-pub const CSV_COLUMNS: [&str; 27] = [
+pub const CSV_COLUMNS: [&str; 31] = [
     "image",
     "status",
     "algorithm",
@@ -754,6 +848,10 @@ pub const CSV_COLUMNS: [&str; 27] = [
     "truth_centre_x",
     "truth_centre_y",
     "truth_radius_px",
+    "reference",
+    "features_tracked",
+    "mean_dx",
+    "mean_dy",
 ];
 
 /// `results.csv`: a header and one row per record (RFC 4180 quoting; empty cells for absent values).
@@ -800,6 +898,10 @@ pub fn results_csv(records: &[ReplayRecord]) -> String {
             cell(r.truth_centre_x),
             cell(r.truth_centre_y),
             cell(r.truth_radius_px),
+            cell(r.reference.as_ref()),
+            cell(r.features_tracked),
+            cell(r.mean_dx),
+            cell(r.mean_dy),
         ];
         let row: Vec<String> = row.iter().map(|c| quoted(c)).collect();
         out.push_str(&row.join(","));

@@ -23,9 +23,9 @@ fn record(index: usize, d: [f64; 2], dr: f64, drange: f64, flags: u32, az: f64) 
         dimorphos_in_view: index.is_multiple_of(2),
         estimate: Some(Estimate {
             centre_px: [500.0 + d[0], 400.0 + d[1]],
-            radius_px: 200.0 + dr,
-            coarse_radius_px: 190.0,
-            range_m: 10_000.0 + drange,
+            radius_px: Some(200.0 + dr),
+            coarse_radius_px: Some(190.0),
+            range_m: Some(10_000.0 + drange),
             flags,
         }),
         error: String::new(),
@@ -153,9 +153,9 @@ fn threshold_centroid(frame: &FrameInput) -> Result<Estimate, String> {
     let r = (n / std::f64::consts::PI).sqrt();
     Ok(Estimate {
         centre_px: [sx / n, sy / n],
-        radius_px: r,
-        coarse_radius_px: r,
-        range_m: 382.5 * 2664.8 / r,
+        radius_px: Some(r),
+        coarse_radius_px: Some(r),
+        range_m: Some(382.5 * 2664.8 / r),
         flags: u32::from(frame.sun_camera.z > 0.0),
     })
 }

@@ -1,7 +1,10 @@
-//! Estimators the campaign can run besides the IP-SW algorithms: a plain thresholded centre of
-//! brightness with the Lambert-sphere phase correction (the classic baseline; the offset formula
-//! `3 pi r / 16 * sin a (1 + cos a) / (sin a + (pi - a) cos a)` and the lit-area radius
+//! The campaign's estimators: the IP-SW's CLAMB (paper section 4, either chain) and centre of
+//! brightness with masking (paper section 2, `clamb_core::cob`, on Didymos), and a plain thresholded
+//! centre of brightness with the Lambert-sphere phase correction (the classic baseline; the offset
+//! formula `3 pi r / 16 * sin a (1 + cos a) / (sin a + (pi - a) cos a)` and the lit-area radius
 //! `sqrt(2 N / (pi (1 + cos a)))` are in reference/algorithm-notes.md section 1.2).
+
+use clamb_core::cob::{CobConfig, CobFlags, CobProcessor};
 
 use super::{Estimate, Estimator, FrameInput};
 
@@ -48,9 +51,9 @@ impl Estimator for ThresholdCentroid {
         let (ux, uy) = image_sun.unwrap_or((0.0, 0.0));
         Ok(Estimate {
             centre_px: [sx / sum - offset * ux, sy / sum - offset * uy],
-            radius_px: radius,
-            coarse_radius_px: radius,
-            range_m: self.mean_radius_m * self.focal_px / radius,
+            radius_px: Some(radius),
+            coarse_radius_px: Some(radius),
+            range_m: Some(self.mean_radius_m * self.focal_px / radius),
             flags: 0,
         })
     }
@@ -121,10 +124,70 @@ impl Estimator for ClambEstimator {
             .map_err(|e| e.to_string())?;
         Ok(Estimate {
             centre_px: [report.centre_x, report.centre_y],
-            radius_px: report.radius_px,
-            coarse_radius_px: report.coarse_radius_px,
-            range_m: report.range_m,
+            radius_px: Some(report.radius_px),
+            coarse_radius_px: Some(report.coarse_radius_px),
+            range_m: Some(report.range_m),
             flags: u32::from(report.flags),
+        })
+    }
+}
+
+/// The IP-SW's centre of brightness with masking on Didymos (TM 220,2), planned once per image
+/// size, with the frame's sun vector for the phase correction. It estimates no range; its radius is
+/// the Lambert-sphere fit of the phase correction (a diagnostic the TM does not carry). A frame
+/// where no body is found is a failure.
+pub struct CobEstimator {
+    config: CobConfig,
+    cob: Option<CobProcessor>,
+}
+
+impl CobEstimator {
+    /// `config` with its focal length replaced by `focal_px`, the camera's.
+    pub fn new(config: CobConfig, focal_px: f64) -> Self {
+        Self {
+            config: CobConfig {
+                focal_length_px: focal_px,
+                ..config
+            },
+            cob: None,
+        }
+    }
+}
+
+impl Estimator for CobEstimator {
+    fn name(&self) -> &str {
+        "cob"
+    }
+
+    fn estimate(&mut self, frame: &FrameInput) -> Result<Estimate, String> {
+        let size = (frame.image.width(), frame.image.height());
+        if self.cob.as_ref().is_none_or(|c| c.size() != size) {
+            let cob = CobProcessor::new(size.0, size.1, self.config.clone())
+                .map_err(|e| e.to_string())?;
+            self.cob = Some(cob);
+        }
+        let cob = self.cob.as_mut().expect("planned above");
+        let report = cob
+            .process(
+                frame.image,
+                Some(frame.sun_camera),
+                clamb_core::Target::Didymos,
+                None,
+                &clamb_core::CancelToken::new(),
+            )
+            .map_err(|e| e.to_string())?;
+        if report.flags.contains(CobFlags::NOTHING_FOUND) {
+            return Err(format!(
+                "no body of {} lit pixels or more",
+                self.config.min_body_pixels
+            ));
+        }
+        Ok(Estimate {
+            centre_px: [f64::from(report.centre_x), f64::from(report.centre_y)],
+            radius_px: report.radius_px.is_finite().then_some(report.radius_px),
+            coarse_radius_px: None,
+            range_m: None,
+            flags: u32::from(report.flags.bits()),
         })
     }
 }

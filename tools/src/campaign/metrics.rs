@@ -1,13 +1,33 @@
 //! The paper's performance figures (section 6, Tables 1-3) from per-frame records: mean absolute
 //! error and standard deviation of the absolute error (sample, n - 1, as MATLAB's `std`), in pixels
 //! and in metres at the target (pixel error x range / focal length), range also relative; plus the
-//! centre error along and across the image sun direction, failures, flags and run time.
+//! centre error along and across the image sun direction, failures, flags and run time. A series
+//! with no value (an algorithm that estimates no radius or range) is NaN in the statistics (null in
+//! `metrics.json`) and "n/a" in the tables.
 
 use std::collections::BTreeMap;
 
 use serde::{Deserialize, Serialize};
 
 use super::FrameRecord;
+
+/// A table figure with `decimals`, or "n/a" for a series without values (NaN).
+fn num(v: f64, decimals: usize) -> String {
+    if v.is_finite() {
+        format!("{v:.decimals$}")
+    } else {
+        "n/a".into()
+    }
+}
+
+/// A signed table figure with two decimals, or "n/a".
+fn signed(v: f64) -> String {
+    if v.is_finite() {
+        format!("{v:+.2}")
+    } else {
+        "n/a".into()
+    }
+}
 
 /// Statistics of one error series.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
@@ -142,10 +162,16 @@ impl Metrics {
             across.push(c);
             along_m.push(a * gsd);
             across_m.push(c * gsd);
-            range.push(e.range_m - r.true_range_m);
-            range_rel.push(100.0 * (e.range_m - r.true_range_m).abs() / r.true_range_m);
-            radius.push(e.radius_px - r.true_radius_px);
-            coarse.push(e.coarse_radius_px - r.true_radius_px);
+            if let Some(range_m) = e.range_m {
+                range.push(range_m - r.true_range_m);
+                range_rel.push(100.0 * (range_m - r.true_range_m).abs() / r.true_range_m);
+            }
+            if let Some(radius_px) = e.radius_px {
+                radius.push(radius_px - r.true_radius_px);
+            }
+            if let Some(coarse_px) = e.coarse_radius_px {
+                coarse.push(coarse_px - r.true_radius_px);
+            }
             for bit in 0..32 {
                 if e.flags & (1 << bit) != 0 {
                     *flag_counts.entry(bit).or_insert(0) += 1;
@@ -224,8 +250,10 @@ impl Metrics {
         line(
             &mut s,
             format!(
-                "| this run | {:.1} | {:.1} | {:.2} |",
-                self.range.m.mean_abs, self.range.m.std_abs, self.range.relative_mean_percent
+                "| this run | {} | {} | {} |",
+                num(self.range.m.mean_abs, 1),
+                num(self.range.m.std_abs, 1),
+                num(self.range.relative_mean_percent, 2)
             ),
         );
         line(&mut s, "| paper | 427.6 | 305.1 | 2.9 |".into());
@@ -245,8 +273,11 @@ impl Metrics {
             line(
                 &mut s,
                 format!(
-                    "| {axis} | {:.2} / {:.2} | {:.2} / {:.2} | {paper} |",
-                    c.px.mean_abs, c.m.mean_abs, c.px.std_abs, c.m.std_abs
+                    "| {axis} | {} / {} | {} / {} | {paper} |",
+                    num(c.px.mean_abs, 2),
+                    num(c.m.mean_abs, 2),
+                    num(c.px.std_abs, 2),
+                    num(c.m.std_abs, 2)
                 ),
             );
         }
@@ -260,8 +291,9 @@ impl Metrics {
         line(
             &mut s,
             format!(
-                "| this run | {:.2} | {:.2} |",
-                self.radius_px.mean_abs, self.radius_px.std_abs
+                "| this run | {} | {} |",
+                num(self.radius_px.mean_abs, 2),
+                num(self.radius_px.std_abs, 2)
             ),
         );
         line(&mut s, "| paper | 24.83 | 14.33 |".into());
@@ -269,10 +301,10 @@ impl Metrics {
         line(
             &mut s,
             format!(
-                "Bias: along-sun {:+.2} px, radius {:+.2} px, coarse radius {:+.2} px; run time mean {:.3} s, max {:.3} s per frame",
-                self.centre_along_sun.px.mean,
-                self.radius_px.mean,
-                self.coarse_radius_px.mean,
+                "Bias: along-sun {} px, radius {} px, coarse radius {} px; run time mean {:.3} s, max {:.3} s per frame",
+                signed(self.centre_along_sun.px.mean),
+                signed(self.radius_px.mean),
+                signed(self.coarse_radius_px.mean),
                 self.time.mean_s,
                 self.time.max_s
             ),

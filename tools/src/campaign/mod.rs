@@ -62,11 +62,12 @@ pub struct FrameInput<'a> {
 pub struct Estimate {
     /// Estimated centre, px (undistorted if the algorithm corrects the distortion).
     pub centre_px: [f64; 2],
-    pub radius_px: f64,
+    /// Radius, px; `None` for an algorithm that estimates none (the tables then say n/a).
+    pub radius_px: Option<f64>,
     /// The coarse, lit-area radius.
-    pub coarse_radius_px: f64,
+    pub coarse_radius_px: Option<f64>,
     /// Apparent range, m.
-    pub range_m: f64,
+    pub range_m: Option<f64>,
     /// Algorithm-defined quality flags (bit set).
     pub flags: u32,
 }

@@ -154,7 +154,7 @@ pub fn figures(dir: &Path, records: &[FrameRecord]) -> Result<(), CampaignError>
         "range [m]",
         records,
         |r| r.true_range_m,
-        |r| r.estimate.map(|e| e.range_m),
+        |r| r.estimate.and_then(|e| e.range_m),
     )?;
     series_plot(
         &dir.join("fig9_centre_x.png"),
@@ -178,7 +178,7 @@ pub fn figures(dir: &Path, records: &[FrameRecord]) -> Result<(), CampaignError>
         "radius [px]",
         records,
         |r| r.true_radius_px,
-        |r| r.estimate.map(|e| e.radius_px),
+        |r| r.estimate.and_then(|e| e.radius_px),
     )
 }
 
@@ -214,11 +214,13 @@ pub fn overlay(path: &Path, first: &FirstFrame) -> Result<(), CampaignError> {
         draw(root.draw(&Cross::new(t, 6, green.stroke_width(2))))?;
         if let Some(e) = &r.estimate {
             let c = to_px(e.centre_px);
-            draw(root.draw(&Circle::new(
-                c,
-                e.radius_px.max(1.0) as i32,
-                blue.stroke_width(2),
-            )))?;
+            if let Some(radius) = e.radius_px {
+                draw(root.draw(&Circle::new(
+                    c,
+                    radius.max(1.0) as i32,
+                    blue.stroke_width(2),
+                )))?;
+            }
             // A six-pointed star: three crossing strokes.
             for k in 0..3 {
                 let a = std::f64::consts::PI * k as f64 / 3.0;

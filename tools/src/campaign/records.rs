@@ -1,7 +1,8 @@
 //! The per-frame CSV (`frames.csv`), one row per frame with the truth and the estimate, and the
 //! merge of shard outputs. Floats are written in Rust's shortest round-trip form, so a merged
 //! campaign recomputes exactly the metrics a single run would. The failure message is the last
-//! column, with commas, quotes and line breaks replaced, so no quoting is needed.
+//! column, with commas, quotes and line breaks replaced, so no quoting is needed. A radius or range
+//! the algorithm does not estimate is an empty cell.
 
 use std::path::Path;
 
@@ -18,7 +19,12 @@ pub fn to_csv(records: &[FrameRecord]) -> String {
         let est = match &r.estimate {
             Some(e) => format!(
                 "ok,{},{},{},{},{},{}",
-                e.centre_px[0], e.centre_px[1], e.radius_px, e.coarse_radius_px, e.range_m, e.flags
+                e.centre_px[0],
+                e.centre_px[1],
+                optional(e.radius_px),
+                optional(e.coarse_radius_px),
+                optional(e.range_m),
+                e.flags
             ),
             None => "failed,,,,,,".to_string(),
         };
@@ -47,6 +53,10 @@ pub fn to_csv(records: &[FrameRecord]) -> String {
         ));
     }
     out
+}
+
+fn optional(v: Option<f64>) -> String {
+    v.map(|v| v.to_string()).unwrap_or_default()
 }
 
 /// Parses a `frames.csv`; `path` names it in errors.
@@ -87,12 +97,19 @@ pub fn from_csv(text: &str, path: &str) -> Result<Vec<FrameRecord>, CampaignErro
                 )
             })
         };
+        let g = |i: usize| -> Result<Option<f64>, CampaignError> {
+            if fields[i].is_empty() {
+                Ok(None)
+            } else {
+                f(i).map(Some)
+            }
+        };
         let estimate = match fields[9] {
             "ok" => Some(Estimate {
                 centre_px: [f(10)?, f(11)?],
-                radius_px: f(12)?,
-                coarse_radius_px: f(13)?,
-                range_m: f(14)?,
+                radius_px: g(12)?,
+                coarse_radius_px: g(13)?,
+                range_m: g(14)?,
                 flags: fields[15]
                     .parse()
                     .map_err(|_| parse_err(line_no, "bad flags".into()))?,

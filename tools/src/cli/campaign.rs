@@ -8,7 +8,9 @@ use anyhow::Context;
 use clap::{Subcommand, ValueEnum};
 
 use super::scene::{SceneArgs, progress_bar};
-use crate::campaign::estimators::{ClambEstimator, ThresholdCentroid, clamb_calibration};
+use crate::campaign::estimators::{
+    ClambEstimator, CobEstimator, ThresholdCentroid, clamb_calibration,
+};
 use crate::campaign::{
     CentreReference, Estimator, FrameSource, Shard, records, run as run_campaign, write_outputs,
 };
@@ -20,6 +22,9 @@ pub enum Algorithm {
     Clamb,
     /// CLAMB as the paper describes it (section 4).
     ClambPaper,
+    /// The IP-SW's centre of brightness with masking, on Didymos (TM 220,2): no range, the
+    /// radius of its Lambert fit.
+    Cob,
     /// Thresholded centre of brightness with the Lambert phase correction (a baseline).
     ThresholdCentroid,
 }
@@ -128,6 +133,10 @@ fn run_one(args: RunArgs) -> anyhow::Result<()> {
     let mut estimator: Box<dyn Estimator> = match args.algorithm {
         Algorithm::Clamb => clamb(clamb_core::ClambMode::Improved),
         Algorithm::ClambPaper => clamb(clamb_core::ClambMode::Paper),
+        Algorithm::Cob => Box::new(CobEstimator::new(
+            clamb_core::cob::CobConfig::default(),
+            focal_px,
+        )),
         Algorithm::ThresholdCentroid => Box::new(ThresholdCentroid {
             threshold: 30,
             focal_px,

@@ -1,11 +1,22 @@
-//! `ipu process`: CLAMB offline on image files (PNG, PGM 8/16-bit, raw 8-bit with `--size`).
+//! `ipu process`: the IP-SW algorithms offline on image files (PNG, PGM 8/16-bit, raw 8-bit with
+//! `--size`): CLAMB (paper section 4, TM 220,1), centre of brightness with masking (paper section
+//! 2, TM 220,2) and KLT feature tracking against a reference image (paper section 2, TM 220,3).
 //!
-//! One result per image: a JSON object per line with `--json`, a table otherwise. Exit status 0
-//! when every image gave a result (possibly flagged invalid), 1 when at least one image could not
-//! be processed (unreadable, wrong size, blank, saturated, ...), 2 for bad arguments or
-//! configuration.
+//! One result per image: a JSON object per line with `--json`, a table otherwise. The keys shared
+//! by the algorithms (`image`, `algorithm`, `valid`, `flags`, `flag_names`, `elapsed_ms`, and the
+//! centre for CLAMB and the centre of brightness) mean the same for all; each adds its own (see
+//! `README.md`, "ipu process"). The algorithm settings are those the IPU service applies to the
+//! same request (ipu-service `processing.rs`): the centre of brightness takes its focal length from
+//! the field of view as the ST[20] `FIELD_OF_VIEW` parameter (an f32) carries it, so `ipu process`
+//! and a TC 8,1 on the same image give the same result.
+//!
+//! Exit status 0 when every image gave a result (possibly flagged invalid), 1 when at least one
+//! image could not be processed (unreadable, wrong size, blank or saturated for CLAMB, a KLT image
+//! of another size than its reference, ...), 2 for bad arguments or configuration (including an
+//! unreadable reference image).
 
 use std::collections::HashMap;
+use std::collections::hash_map::Entry;
 use std::fs;
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -13,9 +24,11 @@ use std::process::ExitCode;
 
 use anyhow::{Context, Result, bail};
 use clamb_core::calibration::{parse_bad_pixels, parse_matrix_f32_le};
+use clamb_core::cob::{CobConfig, CobFlags, CobProcessor, CobReport};
+use clamb_core::klt::{KltConfig, KltFlags, KltReport, KltTracker, TrackedFeature};
 use clamb_core::{
     Algorithm, Calibration, CancelToken, Clamb, ClambConfig, ClambMode, ClambReport, GrayImage,
-    Vec3,
+    Target, Vec3,
 };
 use serde_json::json;
 
@@ -23,8 +36,45 @@ use crate::imageio::{RawSize, read_image};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum AlgorithmArg {
-    /// Centroiding by normalised correlation with Lambertian spheres.
+    /// Centroiding by normalised correlation with Lambertian spheres (TM 220,1).
     Clamb,
+    /// Centre of brightness with masking of the other body (TM 220,2).
+    Cob,
+    /// KLT feature tracking of each image against `--reference` (TM 220,3).
+    Klt,
+}
+
+impl AlgorithmArg {
+    /// The name printed in the `algorithm` key (the CLI's, as `ipu replay` writes it too).
+    pub fn name(self) -> &'static str {
+        match self {
+            AlgorithmArg::Clamb => "clamb",
+            AlgorithmArg::Cob => "cob",
+            AlgorithmArg::Klt => "klt",
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum TargetArg {
+    Didymos,
+    Dimorphos,
+}
+
+impl TargetArg {
+    pub fn target(self) -> Target {
+        match self {
+            TargetArg::Didymos => Target::Didymos,
+            TargetArg::Dimorphos => Target::Dimorphos,
+        }
+    }
+}
+
+fn target_name(target: Target) -> &'static str {
+    match target {
+        Target::Didymos => "didymos",
+        Target::Dimorphos => "dimorphos",
+    }
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -47,30 +97,48 @@ pub enum ProfileArg {
 #[derive(Debug, clap::Args)]
 pub struct ProcessArgs {
     /// Sun direction X,Y,Z: unit vector from the target towards the Sun, camera frame (x right,
-    /// y down, z along the boresight). Without it the illumination is estimated from the image.
+    /// y down, z along the boresight). CLAMB without it estimates the illumination from the image;
+    /// the centre of brightness without it applies no phase correction.
     #[arg(long, value_parser = parse_sun, allow_hyphen_values = true)]
     pub sun: Option<Vec3>,
     #[arg(long, value_enum, default_value = "clamb")]
     pub algorithm: AlgorithmArg,
-    /// CLAMB configuration (TOML); missing keys take their defaults (or the profile's).
+    /// The body sought (CLAMB, centre of brightness; default Didymos, or the CLAMB
+    /// configuration's); the other one is masked.
+    #[arg(long, value_enum)]
+    pub target: Option<TargetArg>,
+    /// Centre of brightness: the target's predicted position X,Y (px), which picks the body
+    /// nearest to it.
+    #[arg(long, value_parser = parse_predicted, allow_hyphen_values = true)]
+    pub predicted: Option<(f64, f64)>,
+    /// KLT: the reference image every IMAGE is tracked against.
+    #[arg(long)]
+    pub reference: Option<PathBuf>,
+    /// Configuration (TOML); missing keys take their defaults (or the profile's). CLAMB: the
+    /// `ClambConfig` keys; centre of brightness: the `[cob]` keys of the service configuration;
+    /// KLT: its `[klt]` keys.
     #[arg(long)]
     pub config: Option<PathBuf>,
-    /// Named preset the configuration starts from.
+    /// Camera field of view in degrees (CLAMB, centre of brightness), as the service's
+    /// FIELD_OF_VIEW parameter; default the configuration's (5.5).
+    #[arg(long)]
+    pub fov_deg: Option<f64>,
+    /// CLAMB: named preset the configuration starts from.
     #[arg(long, value_enum)]
     pub profile: Option<ProfileArg>,
-    /// Processing chain (overrides the configuration).
+    /// CLAMB: processing chain (overrides the configuration).
     #[arg(long, value_enum)]
     pub mode: Option<ModeArg>,
     /// Read the images as headerless raw 8-bit of this size (WxH).
     #[arg(long)]
     pub size: Option<RawSize>,
-    /// Bias matrix: raw little-endian f32, row-major, full image size.
+    /// CLAMB: bias matrix, raw little-endian f32, row-major, full image size.
     #[arg(long)]
     pub bias: Option<PathBuf>,
-    /// Gain (PRNU) matrix: raw little-endian f32, row-major, full image size.
+    /// CLAMB: gain (PRNU) matrix, raw little-endian f32, row-major, full image size.
     #[arg(long)]
     pub gain: Option<PathBuf>,
-    /// Bad-pixel list: one `x,y` per line, `#` comments.
+    /// CLAMB: bad-pixel list, one `x,y` per line, `#` comments.
     #[arg(long)]
     pub bad_pixels: Option<PathBuf>,
     /// One JSON object per image, one per line.
@@ -98,6 +166,67 @@ fn parse_sun(s: &str) -> Result<Vec3, String> {
         .ok_or_else(|| format!("sun '{s}' must be finite and non-zero"))
 }
 
+fn parse_predicted(s: &str) -> Result<(f64, f64), String> {
+    let (x, y) = s
+        .split_once(',')
+        .ok_or_else(|| format!("predicted position '{s}' is not X,Y"))?;
+    let number = |v: &str| {
+        v.trim()
+            .parse::<f64>()
+            .ok()
+            .filter(|v| v.is_finite())
+            .ok_or_else(|| format!("predicted position '{s}': '{v}' is not a finite number"))
+    };
+    Ok((number(x)?, number(y)?))
+}
+
+/// Refuses options that the chosen algorithm would silently ignore.
+fn check_options(args: &ProcessArgs) -> Result<()> {
+    let algorithm = args.algorithm;
+    let refuse = |given: bool, option: &str, applies_to: &str| -> Result<()> {
+        if given {
+            bail!(
+                "{option} does not apply to --algorithm {} (only to {applies_to})",
+                algorithm.name()
+            );
+        }
+        Ok(())
+    };
+    let calibration = args.bias.is_some() || args.gain.is_some() || args.bad_pixels.is_some();
+    match algorithm {
+        AlgorithmArg::Clamb => {
+            refuse(args.predicted.is_some(), "--predicted", "cob")?;
+            refuse(args.reference.is_some(), "--reference", "klt")?;
+        }
+        AlgorithmArg::Cob => {
+            refuse(args.reference.is_some(), "--reference", "klt")?;
+            refuse(args.profile.is_some(), "--profile", "clamb")?;
+            refuse(args.mode.is_some(), "--mode", "clamb")?;
+            // clamb-core calibrates inside CLAMB's preprocessing; the centre of brightness and KLT
+            // run on the image as stored, as in the IPU service.
+            refuse(calibration, "--bias/--gain/--bad-pixels", "clamb")?;
+        }
+        AlgorithmArg::Klt => {
+            if args.reference.is_none() {
+                bail!("--algorithm klt needs --reference REF_IMAGE");
+            }
+            refuse(args.sun.is_some(), "--sun", "clamb and cob")?;
+            refuse(args.predicted.is_some(), "--predicted", "cob")?;
+            refuse(args.fov_deg.is_some(), "--fov-deg", "clamb and cob")?;
+            refuse(args.target.is_some(), "--target", "clamb and cob")?;
+            refuse(args.profile.is_some(), "--profile", "clamb")?;
+            refuse(args.mode.is_some(), "--mode", "clamb")?;
+            refuse(calibration, "--bias/--gain/--bad-pixels", "clamb")?;
+        }
+    }
+    if let Some(fov) = args.fov_deg
+        && !(fov.is_finite() && fov > 0.0 && fov < 180.0)
+    {
+        bail!("--fov-deg {fov} must be in (0, 180)");
+    }
+    Ok(())
+}
+
 fn load_config(args: &ProcessArgs) -> Result<ClambConfig> {
     let mut config = match args.profile {
         Some(ProfileArg::Flight) => ClambConfig::flight(),
@@ -120,8 +249,24 @@ fn load_config(args: &ProcessArgs) -> Result<ClambConfig> {
             ModeArg::Improved => ClambMode::Improved,
         };
     }
+    if let Some(target) = args.target {
+        config.target = target.target();
+    }
+    if let Some(fov) = args.fov_deg {
+        config.camera.fov_deg = fov;
+    }
     config.validate().context("configuration")?;
     Ok(config)
+}
+
+/// A `[cob]` or `[klt]` table of the service configuration from `--config`, defaults without it.
+fn load_table<T: serde::de::DeserializeOwned + Default>(path: Option<&Path>) -> Result<T> {
+    let Some(path) = path else {
+        return Ok(T::default());
+    };
+    let text = fs::read_to_string(path)
+        .with_context(|| format!("reading configuration {}", path.display()))?;
+    toml::from_str(&text).with_context(|| format!("configuration {}", path.display()))
 }
 
 fn merge(base: &mut toml::Table, over: toml::Table) {
@@ -177,6 +322,13 @@ pub fn load_calibration_files(
     })
 }
 
+/// The centre of brightness's focal length (px) for images `width` pixels wide, computed as the
+/// IPU service does from its FIELD_OF_VIEW parameter (an f32): `(width / 2) / tan(fov / 2)`.
+pub fn cob_focal_length_px(fov_deg: f64, width: usize) -> f64 {
+    let fov = f64::from(fov_deg as f32);
+    (width as f64 / 2.0) / (fov.to_radians() / 2.0).tan()
+}
+
 /// Runs `ipu process`, printing to stdout.
 pub fn run(args: &ProcessArgs) -> Result<ExitCode> {
     let stdout = std::io::stdout();
@@ -188,38 +340,204 @@ pub fn run(args: &ProcessArgs) -> Result<ExitCode> {
     })
 }
 
+/// One image's result: its JSON line and its table row.
+struct Output {
+    json: serde_json::Value,
+    row: String,
+}
+
+/// The algorithm with its configuration and the processors planned so far (one per image size).
+enum Runner {
+    Clamb {
+        config: ClambConfig,
+        planned: HashMap<(usize, usize), Clamb>,
+    },
+    Cob {
+        config: CobConfig,
+        fov_deg: f64,
+        planned: HashMap<(usize, usize), CobProcessor>,
+    },
+    Klt {
+        reference_path: PathBuf,
+        reference: GrayImage,
+        tracker: Option<KltTracker>,
+        config: KltConfig,
+    },
+}
+
+impl Runner {
+    fn new(args: &ProcessArgs) -> Result<Self> {
+        check_options(args)?;
+        Ok(match args.algorithm {
+            AlgorithmArg::Clamb => Runner::Clamb {
+                config: load_config(args)?,
+                planned: HashMap::new(),
+            },
+            AlgorithmArg::Cob => Runner::Cob {
+                config: load_table(args.config.as_deref())?,
+                fov_deg: args
+                    .fov_deg
+                    .unwrap_or_else(|| ClambConfig::default().camera.fov_deg),
+                planned: HashMap::new(),
+            },
+            AlgorithmArg::Klt => {
+                let reference_path = args.reference.clone().context("no reference image")?;
+                let reference = read_image(&reference_path, args.size).with_context(|| {
+                    format!("reading reference image {}", reference_path.display())
+                })?;
+                Runner::Klt {
+                    reference_path,
+                    reference,
+                    tracker: None,
+                    config: load_table(args.config.as_deref())?,
+                }
+            }
+        })
+    }
+
+    fn header(&self) -> String {
+        match self {
+            Runner::Clamb { .. } => format!(
+                "{:<32} {:>5} {:>10} {:>10} {:>9} {:>9} {:>10} {:>7} {:>4} {:>9}  flags",
+                "image",
+                "valid",
+                "centre_x",
+                "centre_y",
+                "radius",
+                "coarse",
+                "range_m",
+                "peak",
+                "sun",
+                "ms"
+            ),
+            Runner::Cob { .. } => format!(
+                "{:<32} {:>5} {:>9} {:>10} {:>10} {:>9} {:>8} {:>8} {:>6} {:>9}  flags",
+                "image",
+                "valid",
+                "target",
+                "centre_x",
+                "centre_y",
+                "radius",
+                "lit",
+                "masked",
+                "bodies",
+                "ms"
+            ),
+            Runner::Klt { .. } => format!(
+                "{:<32} {:>5} {:>7} {:>5} {:>9} {:>9} {:>8} {:>9}  flags",
+                "image", "valid", "tracked", "asked", "mean_dx", "mean_dy", "quality", "ms"
+            ),
+        }
+    }
+
+    fn process(&mut self, path: &Path, args: &ProcessArgs, cancel: &CancelToken) -> Result<Output> {
+        let image: GrayImage = read_image(path, args.size)?;
+        let key = (image.width(), image.height());
+        match self {
+            Runner::Clamb { config, planned } => {
+                let clamb = match planned.entry(key) {
+                    Entry::Occupied(e) => e.into_mut(),
+                    Entry::Vacant(e) => {
+                        let calibration = load_calibration(args, key.0, key.1)?;
+                        let clamb = Clamb::with_calibration(config, key.0, key.1, calibration)
+                            .with_context(|| {
+                                format!("planning CLAMB for {} x {}", key.0, key.1)
+                            })?;
+                        e.insert(clamb)
+                    }
+                };
+                let report = clamb.process(&image, args.sun, cancel)?;
+                if !report.centre_x.is_finite() || !report.centre_y.is_finite() {
+                    bail!("non-finite centre");
+                }
+                Ok(Output {
+                    json: report_json(path, Algorithm::Clamb, &report),
+                    row: report_row(path, &report),
+                })
+            }
+            Runner::Cob {
+                config,
+                fov_deg,
+                planned,
+            } => {
+                let cob = match planned.entry(key) {
+                    Entry::Occupied(e) => e.into_mut(),
+                    Entry::Vacant(e) => {
+                        let config = CobConfig {
+                            focal_length_px: cob_focal_length_px(*fov_deg, key.0),
+                            ..config.clone()
+                        };
+                        let cob = CobProcessor::new(key.0, key.1, config).with_context(|| {
+                            format!(
+                                "planning the centre of brightness for {} x {}",
+                                key.0, key.1
+                            )
+                        })?;
+                        e.insert(cob)
+                    }
+                };
+                let target = args.target.map_or(Target::Didymos, TargetArg::target);
+                let report = cob.process(&image, args.sun, target, args.predicted, cancel)?;
+                let input = CobInput {
+                    target,
+                    sun: args.sun,
+                    predicted: args.predicted,
+                };
+                Ok(Output {
+                    json: cob_json(path, &input, &report),
+                    row: cob_row(path, target, &report),
+                })
+            }
+            Runner::Klt {
+                reference_path,
+                reference,
+                tracker,
+                config,
+            } => {
+                let size = (reference.width(), reference.height());
+                if key != size {
+                    bail!(
+                        "image is {} x {}, reference image {} is {} x {}: KLT tracks images of \
+                         one size",
+                        key.0,
+                        key.1,
+                        reference_path.display(),
+                        size.0,
+                        size.1
+                    );
+                }
+                if tracker.is_none() {
+                    let planned = KltTracker::new(size.0, size.1, config.clone())
+                        .with_context(|| format!("planning KLT for {} x {}", size.0, size.1))?;
+                    *tracker = Some(planned);
+                }
+                let tracker = tracker.as_mut().expect("planned above");
+                let asked = tracker.config().max_features;
+                let report = tracker.process(reference, &image, cancel)?;
+                Ok(Output {
+                    json: klt_json(path, reference_path, asked, &report),
+                    row: klt_row(path, asked, &report),
+                })
+            }
+        }
+    }
+}
+
 /// Runs `ipu process`, writing results to `out`; returns how many images gave no result.
 pub fn run_to(args: &ProcessArgs, out: &mut dyn Write) -> Result<usize> {
-    let config = load_config(args)?;
-    let algorithm = match args.algorithm {
-        AlgorithmArg::Clamb => Algorithm::Clamb,
-    };
-    let mut planned: HashMap<(usize, usize), Clamb> = HashMap::new();
+    let mut runner = Runner::new(args)?;
     let cancel = CancelToken::new();
     let mut failures = 0;
     if !args.json {
-        writeln!(
-            out,
-            "{:<32} {:>5} {:>10} {:>10} {:>9} {:>9} {:>10} {:>7} {:>4} {:>9}  flags",
-            "image",
-            "valid",
-            "centre_x",
-            "centre_y",
-            "radius",
-            "coarse",
-            "range_m",
-            "peak",
-            "sun",
-            "ms"
-        )?;
+        writeln!(out, "{}", runner.header())?;
     }
     for path in &args.images {
-        match process_one(path, args, &config, &mut planned, &cancel) {
-            Ok(report) => {
+        match runner.process(path, args, &cancel) {
+            Ok(output) => {
                 if args.json {
-                    writeln!(out, "{}", report_json(path, algorithm, &report))?;
+                    writeln!(out, "{}", output.json)?;
                 } else {
-                    writeln!(out, "{}", report_row(path, &report))?;
+                    writeln!(out, "{}", output.row)?;
                 }
             }
             Err(e) => {
@@ -227,7 +545,7 @@ pub fn run_to(args: &ProcessArgs, out: &mut dyn Write) -> Result<usize> {
                 if args.json {
                     let line = json!({
                         "image": path.display().to_string(),
-                        "algorithm": algorithm,
+                        "algorithm": args.algorithm.name(),
                         "error": format!("{e:#}"),
                     });
                     writeln!(out, "{line}")?;
@@ -239,31 +557,6 @@ pub fn run_to(args: &ProcessArgs, out: &mut dyn Write) -> Result<usize> {
     Ok(failures)
 }
 
-fn process_one(
-    path: &Path,
-    args: &ProcessArgs,
-    config: &ClambConfig,
-    planned: &mut HashMap<(usize, usize), Clamb>,
-    cancel: &CancelToken,
-) -> Result<ClambReport> {
-    let image: GrayImage = read_image(path, args.size)?;
-    let key = (image.width(), image.height());
-    let clamb = match planned.entry(key) {
-        std::collections::hash_map::Entry::Occupied(e) => e.into_mut(),
-        std::collections::hash_map::Entry::Vacant(e) => {
-            let calibration = load_calibration(args, key.0, key.1)?;
-            let clamb = Clamb::with_calibration(config, key.0, key.1, calibration)
-                .with_context(|| format!("planning CLAMB for {} x {}", key.0, key.1))?;
-            e.insert(clamb)
-        }
-    };
-    let report = clamb.process(&image, args.sun, cancel)?;
-    if !report.centre_x.is_finite() || !report.centre_y.is_finite() {
-        bail!("non-finite centre");
-    }
-    Ok(report)
-}
-
 fn mode_name(mode: ClambMode) -> &'static str {
     match mode {
         ClambMode::Paper => "paper",
@@ -271,11 +564,17 @@ fn mode_name(mode: ClambMode) -> &'static str {
     }
 }
 
-/// The JSON line of one report.
+/// A JSON number, or null for NaN and infinities (JSON has neither).
+fn finite(v: f64) -> serde_json::Value {
+    if v.is_finite() { json!(v) } else { json!(null) }
+}
+
+/// The JSON line of one CLAMB report.
 pub fn report_json(path: &Path, algorithm: Algorithm, r: &ClambReport) -> serde_json::Value {
+    debug_assert_eq!(algorithm, Algorithm::Clamb);
     json!({
         "image": path.display().to_string(),
-        "algorithm": algorithm,
+        "algorithm": AlgorithmArg::Clamb.name(),
         "mode": mode_name(r.mode),
         "valid": r.valid(),
         "flags": r.flags,
@@ -315,6 +614,191 @@ fn report_row(path: &Path, r: &ClambReport) -> String {
     )
 }
 
+/// The names of the centre-of-brightness flags, by bit (`clamb_core::cob::CobFlags`).
+pub const COB_FLAG_NAMES: [(CobFlags, &str); 9] = [
+    (CobFlags::VALID, "valid"),
+    (CobFlags::NOTHING_FOUND, "nothing_found"),
+    (CobFlags::TOUCHES_BORDER, "touches_border"),
+    (CobFlags::BODIES_MERGED, "bodies_merged"),
+    (CobFlags::ONE_BODY_ONLY, "one_body_only"),
+    (CobFlags::PHASE_CORRECTED, "phase_corrected"),
+    (CobFlags::PREDICTION_USED, "prediction_used"),
+    (CobFlags::SATURATED, "saturated"),
+    (CobFlags::SHAPE_MISMATCH, "shape_mismatch"),
+];
+
+/// The names of the KLT flags, by bit (`clamb_core::klt::KltFlags`).
+pub const KLT_FLAG_NAMES: [(KltFlags, &str); 5] = [
+    (KltFlags::VALID, "valid"),
+    (KltFlags::NO_FEATURES, "no_features"),
+    (KltFlags::FEWER_FEATURES, "fewer_features"),
+    (KltFlags::FEATURES_LOST, "features_lost"),
+    (KltFlags::FB_REJECTED, "fb_rejected"),
+];
+
+fn cob_flag_names(flags: CobFlags) -> Vec<&'static str> {
+    COB_FLAG_NAMES
+        .iter()
+        .filter(|(bit, _)| flags.contains(*bit))
+        .map(|(_, name)| *name)
+        .collect()
+}
+
+fn klt_flag_names(flags: KltFlags) -> Vec<&'static str> {
+    KLT_FLAG_NAMES
+        .iter()
+        .filter(|(bit, _)| flags.contains(*bit))
+        .map(|(_, name)| *name)
+        .collect()
+}
+
+/// What a centre-of-brightness run was asked, echoed in its JSON line.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CobInput {
+    pub target: Target,
+    pub sun: Option<Vec3>,
+    pub predicted: Option<(f64, f64)>,
+}
+
+/// The JSON line of one centre-of-brightness report. The centre is null when no body was found;
+/// `radius_px` (the Lambert fit of the phase correction, not in TM 220,2) is null without a sun.
+pub fn cob_json(path: &Path, input: &CobInput, r: &CobReport) -> serde_json::Value {
+    json!({
+        "image": path.display().to_string(),
+        "algorithm": AlgorithmArg::Cob.name(),
+        "target": target_name(input.target),
+        "valid": r.flags.contains(CobFlags::VALID),
+        "flags": r.flags.bits(),
+        "flag_names": cob_flag_names(r.flags),
+        "centre_x": finite(f64::from(r.centre_x)),
+        "centre_y": finite(f64::from(r.centre_y)),
+        "radius_px": finite(r.radius_px),
+        "lit_pixels": r.lit_pixels,
+        "masked_pixels": r.masked_pixels,
+        "bodies": r.bodies,
+        "brightness_x": finite(r.brightness_x),
+        "brightness_y": finite(r.brightness_y),
+        "sun": input.sun.map(|s| [s.x, s.y, s.z]),
+        "phase_deg": finite(r.phase_angle_rad.to_degrees()),
+        "predicted": input.predicted.map(|(x, y)| [x, y]),
+        "elapsed_ms": r.elapsed.as_secs_f64() * 1e3,
+    })
+}
+
+/// A table cell: the value with `decimals`, or `n/a` when there is none.
+fn cell(v: f64, width: usize, decimals: usize) -> String {
+    if v.is_finite() {
+        format!("{v:>width$.decimals$}")
+    } else {
+        format!("{:>width$}", "n/a")
+    }
+}
+
+fn cob_row(path: &Path, target: Target, r: &CobReport) -> String {
+    format!(
+        "{:<32} {:>5} {:>9} {} {} {} {:>8} {:>8} {:>6} {:>9.2}  {:#06x} {}",
+        path.display().to_string(),
+        if r.flags.contains(CobFlags::VALID) {
+            "yes"
+        } else {
+            "NO"
+        },
+        target_name(target),
+        cell(f64::from(r.centre_x), 10, 3),
+        cell(f64::from(r.centre_y), 10, 3),
+        cell(r.radius_px, 9, 3),
+        r.lit_pixels,
+        r.masked_pixels,
+        r.bodies,
+        r.elapsed.as_secs_f64() * 1e3,
+        r.flags.bits(),
+        cob_flag_names(r.flags).join(",")
+    )
+}
+
+/// Mean displacement (dx, dy) in px of tracked features, current minus reference; `None` without
+/// features.
+pub fn mean_displacement(features: &[TrackedFeature]) -> Option<(f64, f64)> {
+    if features.is_empty() {
+        return None;
+    }
+    let n = features.len() as f64;
+    let (sx, sy) = features.iter().fold((0.0, 0.0), |(sx, sy), f| {
+        (
+            sx + f64::from(f.x) - f64::from(f.x_ref),
+            sy + f64::from(f.y) - f64::from(f.y_ref),
+        )
+    });
+    Some((sx / n, sy / n))
+}
+
+fn mean_quality(features: &[TrackedFeature]) -> f64 {
+    if features.is_empty() {
+        return f64::NAN;
+    }
+    features.iter().map(|f| f64::from(f.quality)).sum::<f64>() / features.len() as f64
+}
+
+/// The JSON line of one KLT report: every tracked feature with its reference and current position,
+/// quality (NCC) and forward-backward error, and the mean displacement (null without features).
+pub fn klt_json(path: &Path, reference: &Path, asked: u16, r: &KltReport<'_>) -> serde_json::Value {
+    let features: Vec<serde_json::Value> = r
+        .features
+        .iter()
+        .map(|f| {
+            json!({
+                "x_ref": f.x_ref,
+                "y_ref": f.y_ref,
+                "x": f.x,
+                "y": f.y,
+                "quality": f.quality,
+                "fb_error": f.fb_error,
+            })
+        })
+        .collect();
+    let mean = mean_displacement(r.features);
+    json!({
+        "image": path.display().to_string(),
+        "algorithm": AlgorithmArg::Klt.name(),
+        "reference": reference.display().to_string(),
+        "valid": r.flags.contains(KltFlags::VALID),
+        "flags": r.flags.bits(),
+        "flag_names": klt_flag_names(r.flags),
+        "features_asked": asked,
+        "features_detected": r.detected,
+        "features_tracked": r.features.len(),
+        "features_lost": r.lost,
+        "features_fb_rejected": r.fb_rejected,
+        "mean_dx": mean.map(|m| m.0),
+        "mean_dy": mean.map(|m| m.1),
+        "mean_displacement_px": mean.map(|(dx, dy)| dx.hypot(dy)),
+        "mean_quality": finite(mean_quality(r.features)),
+        "features": features,
+        "elapsed_ms": r.elapsed.as_secs_f64() * 1e3,
+    })
+}
+
+fn klt_row(path: &Path, asked: u16, r: &KltReport<'_>) -> String {
+    let (dx, dy) = mean_displacement(r.features).unwrap_or((f64::NAN, f64::NAN));
+    format!(
+        "{:<32} {:>5} {:>7} {:>5} {} {} {} {:>9.2}  {:#06x} {}",
+        path.display().to_string(),
+        if r.flags.contains(KltFlags::VALID) {
+            "yes"
+        } else {
+            "NO"
+        },
+        r.features.len(),
+        asked,
+        cell(dx, 9, 4),
+        cell(dy, 9, 4),
+        cell(mean_quality(r.features), 8, 4),
+        r.elapsed.as_secs_f64() * 1e3,
+        r.flags.bits(),
+        klt_flag_names(r.flags).join(",")
+    )
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -324,7 +808,11 @@ mod tests {
         ProcessArgs {
             sun: Some(Vec3::new(0.0, 1.0, 0.0)),
             algorithm: AlgorithmArg::Clamb,
+            target: None,
+            predicted: None,
+            reference: None,
             config: None,
+            fov_deg: None,
             profile: None,
             mode: None,
             size: None,

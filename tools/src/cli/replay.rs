@@ -18,6 +18,8 @@ pub enum AlgorithmArg {
     Clamb,
     /// Centre of brightness with masking (TM 220,2).
     Cob,
+    /// KLT feature tracking of every image against `--reference` (TM 220,3).
+    Klt,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -53,6 +55,12 @@ pub struct Args {
     /// JSON-lines truth file (campaign or scene output); default: `truth.jsonl` of an input folder.
     #[arg(long)]
     pub truth: Option<PathBuf>,
+    /// KLT: the reference image every image is tracked against (uploaded once per run).
+    #[arg(long)]
+    pub reference: Option<PathBuf>,
+    /// KLT: the image ID the reference is stored under.
+    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u16).range(1..))]
+    pub reference_id: u16,
     /// Image ID used for every upload.
     #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u16).range(1..))]
     pub image_id: u16,
@@ -93,7 +101,10 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     config.algorithm = match args.algorithm {
         AlgorithmArg::Clamb => Algorithm::Clamb,
         AlgorithmArg::Cob => Algorithm::CentreOfBrightness,
+        AlgorithmArg::Klt => Algorithm::Klt,
     };
+    config.reference = args.reference.clone();
+    config.reference_image_id = args.reference_id;
     config.target = match args.target {
         TargetArg::Didymos => Target::Didymos,
         TargetArg::Dimorphos => Target::Dimorphos,
