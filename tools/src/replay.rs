@@ -467,8 +467,15 @@ pub async fn replay(config: &ReplayConfig) -> Result<ReplaySummary, ReplayError>
         for path in todo {
             let name = path.display().to_string();
             bar.set_message(name.clone());
-            let record =
-                replay_one(&mut ipu, config, path, reference.as_ref(), &truth, &overlays).await?;
+            let record = replay_one(
+                &mut ipu,
+                config,
+                path,
+                reference.as_ref(),
+                &truth,
+                &overlays,
+            )
+            .await?;
             if !record.is_ok() {
                 bar.suspend(|| eprintln!("{}", record.failure_line()));
             }

@@ -236,3 +236,73 @@ fn sharded_campaign_merges_into_the_single_run() {
         serde_json::from_str(&std::fs::read_to_string(out.join("metrics.json")).unwrap()).unwrap();
     assert_eq!(json.frames, 6);
 }
+
+/// The centre of brightness on a generated fly-by (the scene renderer shares no code with
+/// clamb-core): every frame estimated, the centre near the truth, and the outputs it has none for
+/// (range, coarse radius) "n/a" in the tables, null in metrics.json and empty in the CSV.
+#[test]
+fn cob_campaign_says_n_a_for_what_it_does_not_estimate() {
+    let config = SceneConfig {
+        camera: Camera::square_fov(256, 5.5),
+        trajectory: Trajectory::Flyby(FlybyConfig {
+            frames: 4,
+            initial_offset_px: [-40.0, 30.0],
+            ..FlybyConfig::default()
+        }),
+        ..SceneConfig::default()
+    };
+    let generator = SceneGenerator::new(config).unwrap();
+    let focal = generator.config().camera.focal_px;
+    let source = FrameSource::Generated(Box::new(generator));
+    let mut estimator = ipu_tools::campaign::estimators::CobEstimator::new(
+        clamb_core::cob::CobConfig::default(),
+        focal,
+    );
+    let (records, first) = run(
+        &source,
+        &mut estimator,
+        Shard::ALL,
+        CentreReference::Undistorted,
+        |_| {},
+    )
+    .unwrap();
+    assert_eq!(records.len(), 4);
+    for r in &records {
+        let e = r.estimate.as_ref().unwrap_or_else(|| panic!("{}", r.error));
+        assert_eq!((e.range_m, e.coarse_radius_px), (None, None));
+        let err =
+            (e.centre_px[0] - r.true_centre_px[0]).hypot(e.centre_px[1] - r.true_centre_px[1]);
+        // Didymos is about 50 px in radius on 256 px: an irregular body's corrected centre of
+        // brightness is a few px off, far less than a quarter radius.
+        assert!(
+            err < 0.25 * r.true_radius_px,
+            "frame {}: {err:.2} px",
+            r.index
+        );
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let metrics = write_outputs(dir.path(), "cob", &records, first.as_ref()).unwrap();
+    assert_eq!(metrics.range.m.count, 0);
+    assert!(metrics.centre_x.px.count == 4 && metrics.centre_x.px.mean_abs.is_finite());
+    let tables = std::fs::read_to_string(dir.path().join("tables.md")).unwrap();
+    let table1 = tables
+        .lines()
+        .find(|l| l.starts_with("| this run |"))
+        .unwrap();
+    assert_eq!(table1, "| this run | n/a | n/a | n/a |");
+    assert!(tables.contains("coarse radius n/a px"), "{tables}");
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("metrics.json")).unwrap())
+            .unwrap();
+    assert!(
+        json["range"]["m"]["mean_abs"].is_null(),
+        "{}",
+        json["range"]
+    );
+    let csv = std::fs::read_to_string(dir.path().join("frames.csv")).unwrap();
+    let back = from_csv(&csv, "frames.csv").unwrap();
+    assert_eq!(
+        back.iter().map(|r| r.estimate).collect::<Vec<_>>(),
+        records.iter().map(|r| r.estimate).collect::<Vec<_>>()
+    );
+}

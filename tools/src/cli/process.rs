@@ -440,9 +440,7 @@ impl Runner {
                     Entry::Vacant(e) => {
                         let calibration = load_calibration(args, key.0, key.1)?;
                         let clamb = Clamb::with_calibration(config, key.0, key.1, calibration)
-                            .with_context(|| {
-                                format!("planning CLAMB for {} x {}", key.0, key.1)
-                            })?;
+                            .with_context(|| format!("planning CLAMB for {} x {}", key.0, key.1))?;
                         e.insert(clamb)
                     }
                 };
@@ -571,10 +569,14 @@ fn finite(v: f64) -> serde_json::Value {
 
 /// The JSON line of one CLAMB report.
 pub fn report_json(path: &Path, algorithm: Algorithm, r: &ClambReport) -> serde_json::Value {
-    debug_assert_eq!(algorithm, Algorithm::Clamb);
+    let algorithm = match algorithm {
+        Algorithm::Clamb => AlgorithmArg::Clamb,
+        Algorithm::CentreOfBrightness => AlgorithmArg::Cob,
+        Algorithm::Klt => AlgorithmArg::Klt,
+    };
     json!({
         "image": path.display().to_string(),
-        "algorithm": AlgorithmArg::Clamb.name(),
+        "algorithm": algorithm.name(),
         "mode": mode_name(r.mode),
         "valid": r.valid(),
         "flags": r.flags,
@@ -912,6 +914,52 @@ mod tests {
         assert_eq!(c.camera.fov_deg, 5.47);
         fs::write(a.config.as_ref().unwrap(), "radius_count = 1\n").unwrap();
         assert!(load_config(&a).is_err());
+    }
+
+    #[test]
+    fn predicted_position_focal_length_and_mean_displacement() {
+        assert_eq!(parse_predicted(" 12.5, -3 "), Ok((12.5, -3.0)));
+        assert!(parse_predicted("1").is_err());
+        assert!(parse_predicted("1,inf").is_err());
+        assert!(parse_predicted("x,2").is_err());
+        // DESIGN.md: 510 / tan(2.75 deg) = 10 617.602 px for the AFC.
+        assert!((cob_focal_length_px(5.5, 1020) - 10_617.602).abs() < 1e-3);
+        let f = |x_ref: f32, y_ref: f32, x: f32, y: f32| TrackedFeature {
+            x_ref,
+            y_ref,
+            x,
+            y,
+            ..TrackedFeature::default()
+        };
+        // Displacements (1, -2) and (3, 0): mean (2, -1).
+        let features = [f(10.0, 10.0, 11.0, 8.0), f(20.0, 5.0, 23.0, 5.0)];
+        assert_eq!(mean_displacement(&features), Some((2.0, -1.0)));
+        assert_eq!(mean_displacement(&[]), None);
+    }
+
+    #[test]
+    fn options_of_another_algorithm_are_refused() {
+        let mut a = args(vec![PathBuf::from("x.png")]);
+        a.predicted = Some((1.0, 2.0));
+        assert!(check_options(&a).is_err());
+        a.algorithm = AlgorithmArg::Cob;
+        assert!(check_options(&a).is_ok());
+        a.bias = Some(PathBuf::from("bias.f32"));
+        assert!(check_options(&a).is_err());
+        a.bias = None;
+        a.algorithm = AlgorithmArg::Klt;
+        a.predicted = None;
+        a.sun = None;
+        assert!(check_options(&a).is_err(), "no reference");
+        a.reference = Some(PathBuf::from("ref.png"));
+        assert!(check_options(&a).is_ok());
+        a.target = Some(TargetArg::Dimorphos);
+        assert!(check_options(&a).is_err());
+        a.algorithm = AlgorithmArg::Cob;
+        a.target = None;
+        a.reference = None;
+        a.fov_deg = Some(0.0);
+        assert!(check_options(&a).is_err());
     }
 
     #[test]
