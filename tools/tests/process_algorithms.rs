@@ -163,6 +163,15 @@ fn direct_cob(
     .unwrap()
 }
 
+/// `--target`, `--predicted` (as typed and as numbers), the body expected `(cx, cy, r)`.
+type CobCase<'a> = (
+    &'a str,
+    Option<&'a str>,
+    Target,
+    Option<(f64, f64)>,
+    (f64, f64, f64),
+);
+
 #[test]
 fn cob_equals_clamb_core_finds_each_body_and_flags_bad_scenes() {
     let dir = tempfile::tempdir().unwrap();
@@ -174,13 +183,7 @@ fn cob_equals_clamb_core_finds_each_body_and_flags_bad_scenes() {
     let black_path = write(dir.path(), "black.png", &black);
     let sun = sun_arg();
 
-    let cases: [(
-        &str,
-        Option<&str>,
-        Target,
-        Option<(f64, f64)>,
-        (f64, f64, f64),
-    ); 3] = [
+    let cases: [CobCase; 3] = [
         ("didymos", None, Target::Didymos, None, DIDYMOS),
         ("dimorphos", None, Target::Dimorphos, None, DIMORPHOS),
         // The prediction picks the moon even when Didymos is the nominal target.

@@ -360,7 +360,8 @@ enum Runner {
     Klt {
         reference_path: PathBuf,
         reference: GrayImage,
-        tracker: Option<KltTracker>,
+        /// Boxed: the tracker's pyramids and scratch are owned inline.
+        tracker: Option<Box<KltTracker>>,
         config: KltConfig,
     },
 }
@@ -507,7 +508,7 @@ impl Runner {
                 if tracker.is_none() {
                     let planned = KltTracker::new(size.0, size.1, config.clone())
                         .with_context(|| format!("planning KLT for {} x {}", size.0, size.1))?;
-                    *tracker = Some(planned);
+                    *tracker = Some(Box::new(planned));
                 }
                 let tracker = tracker.as_mut().expect("planned above");
                 let asked = tracker.config().max_features;
