@@ -3,6 +3,7 @@
 pub mod campaign;
 pub mod cli;
 pub mod client;
+pub mod hil;
 pub mod imageio;
 pub mod interop;
 pub mod replay;

@@ -28,6 +28,8 @@ enum Command {
     Campaign(cli::campaign::Args),
     /// Replay downlinked images through a running IPU and collect its reports.
     Replay(cli::replay::Args),
+    /// Mock GNC-ASW closed loop: render, measure through the IPU, steer the camera.
+    Hil(cli::hil::Args),
 }
 
 fn main() -> ExitCode {
@@ -38,6 +40,7 @@ fn main() -> ExitCode {
         Command::Scene(args) => cli::scene::run(args).map(|()| ExitCode::SUCCESS),
         Command::Campaign(args) => cli::campaign::run(args).map(|()| ExitCode::SUCCESS),
         Command::Replay(args) => cli::replay::run(args).map(|()| ExitCode::SUCCESS),
+        Command::Hil(args) => cli::hil::run(args).map(|()| ExitCode::SUCCESS),
     };
     match result {
         Ok(code) => code,

@@ -2,6 +2,7 @@
 
 pub mod campaign;
 pub mod demo;
+pub mod hil;
 pub mod process;
 pub mod replay;
 pub mod scene;

@@ -323,6 +323,23 @@ impl SceneGenerator {
             index,
             count: self.geometries.len(),
         })?;
+        self.render_geometry(g)
+    }
+
+    /// Renders a frame at a caller-given geometry (camera position, attitude, time and camera)
+    /// instead of one of the scenario's: the mock GNC-ASW points the camera itself. `g.index`
+    /// seeds the sensor noise and names the frame in errors and truth. Deterministic for the
+    /// configuration's seed and `g`.
+    pub fn render_geometry(&self, g: &FrameGeometry) -> Result<Frame, SceneError> {
+        let index = g.index;
+        validate_camera(&g.camera)?;
+        let nominal = &self.config.camera;
+        if (g.camera.width, g.camera.height) != (nominal.width, nominal.height) {
+            return Err(SceneError::Config(format!(
+                "frame {index}: a {} x {} camera on the scene's {} x {} detector",
+                g.camera.width, g.camera.height, nominal.width, nominal.height
+            )));
+        }
         let to_cam = g.attitude.transpose();
         let t = g.time_s;
         let sys = &self.config.system;
