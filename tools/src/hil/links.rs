@@ -117,11 +117,9 @@ impl IpuLinks {
             }
             Err(e) => return Err(e.into()),
         };
-        if cut_after_send {
-            if let Some(relay) = &self.relay {
-                tracing::info!(step, "cutting the nominal link");
-                relay.cut();
-            }
+        if let Some(relay) = self.relay.as_ref().filter(|_| cut_after_send) {
+            tracing::info!(step, "cutting the nominal link");
+            relay.cut();
         }
         match self.client.follow(request_id, self.timing.timeout).await {
             Err(ClientError::Closed) => {

@@ -414,11 +414,12 @@ async fn run_loop(
             let (dx, dy) = (noise.sample(&mut rng), noise.sample(&mut rng));
             attitude = attitude.mul(&controller::disturbance(&camera, dx, dy));
         }
-        if config.controller.feed_forward {
-            if let Some(next) = scene.geometry(k + 1) {
-                attitude = controller::feed_forward(g.camera_position, next.camera_position)
-                    .mul(&attitude);
-            }
+        if let Some(next) = scene
+            .geometry(k + 1)
+            .filter(|_| config.controller.feed_forward)
+        {
+            attitude =
+                controller::feed_forward(g.camera_position, next.camera_position).mul(&attitude);
         }
         let centre = truth.didymos.centre_px;
         records.push(StepRecord {

@@ -135,6 +135,9 @@ pub fn write_outputs(dir: &Path, report: &HilReport, camera: &Camera) -> Result<
     centre_plot(&dir.join("centre_estimated_vs_true.png"), report, camera)
 }
 
+/// A labelled line: label, colour, points.
+type Series = (&'static str, RGBColor, Vec<(f64, f64)>);
+
 const TRUTH: RGBColor = RGBColor(31, 119, 180);
 const ESTIMATE: RGBColor = RGBColor(255, 127, 14);
 const MARK: RGBColor = RGBColor(214, 39, 40);
@@ -183,7 +186,7 @@ fn pointing_plot(path: &Path, report: &HilReport) -> Result<(), HilError> {
         mesh.x_labels(0).y_labels(0);
     }
     mesh.draw().map_err(|e| plot_err(path, e))?;
-    let series: [(&str, RGBColor, Vec<(f64, f64)>); 3] = [
+    let series: [Series; 3] = [
         ("|error|", BLACK, norm.clone()),
         (
             "x",
