@@ -23,7 +23,7 @@ use std::time::{Duration, Instant};
 
 use ipu_service::ServiceConfig;
 use pus::hk::Link;
-use pus::ids::{Algorithm, Target};
+use pus::ids::Target;
 use pus::time::CucTime;
 use pus::tm::{TmReport, validity};
 use pus::verification::FailureNotice;
@@ -388,11 +388,10 @@ async fn run_loop(
             .upload(image_id, &frame.image, acquisition, cut, k)
             .await?;
 
-        let mut request = ProcessRequest::clamb(image_id, truth.sun_camera.map(|v| v as f32));
-        request.target = Target::Didymos;
-        request.algorithm = match config.algorithm {
-            HilAlgorithm::Clamb => Algorithm::Clamb,
-            HilAlgorithm::CentreOfBrightness => Algorithm::CentreOfBrightness,
+        let sun = truth.sun_camera.map(|v| v as f32);
+        let request = match config.algorithm {
+            HilAlgorithm::Clamb => ProcessRequest::clamb(image_id, sun),
+            HilAlgorithm::CentreOfBrightness => ProcessRequest::cob(image_id, Target::Didymos, sun),
         };
         let sent = Instant::now();
         let verification = links.execute(&request.telecommand(), false, k).await?;
