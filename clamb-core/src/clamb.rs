@@ -461,7 +461,12 @@ impl Clamb {
             let shape = if body.is_spherical() {
                 LimbShape::Circle
             } else {
-                LimbShape::Ellipse
+                // An oblate spheroid of equatorial diameter D and mean (volume-equivalent)
+                // diameter d has polar / equatorial = (d / D)^3; its silhouette's axis ratio lies
+                // between that (equator-on) and 1 (pole-on).
+                LimbShape::Ellipse {
+                    min_axis_ratio: (body.mean_diameter_m / body.equatorial_diameter_m).powi(3),
+                }
             };
             match self.limb.fit(
                 &self.work,

@@ -7,12 +7,21 @@
 //! silhouette is centred on the body's centre of mass for an ellipsoid; the terminator side is soft
 //! and is excluded by requiring a Lambert incidence of at least `min_incidence` at the limb.
 //! Points disturbed by Dimorphos or bad pixels are rejected by a 3-MAD test on the fit residuals.
+//!
+//! The ellipse is parametric (centre, semi-major axis, axis ratio, orientation) with the axis
+//! ratio bounded below by what the body allows, fitted by Levenberg-Marquardt on the Sampson
+//! distance: a free conic on a half-limb of a rough body is ill-posed (on the fly-by it fell back
+//! in 70 of 100 frames, or drifted hundreds of pixels).
 
 /// Shape fitted to the limb points.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub enum LimbShape {
     Circle,
-    Ellipse,
+    /// An ellipse of free orientation whose minor / major axis ratio is at least `min_axis_ratio`
+    /// (in `(0, 1]`).
+    Ellipse {
+        min_axis_ratio: f64,
+    },
 }
 
 /// Result of a limb fit, in the fitted image's pixels.
@@ -64,6 +73,9 @@ const FINE_STEP: f64 = 0.25;
 const FINE_INSIDE: usize = 16;
 const FINE_OUTSIDE: usize = 12;
 const MIN_POINTS: usize = 12;
+/// The ellipse replaces the circle only if it lowers the sum of squared residuals below this
+/// fraction of the circle's.
+const ROUND_PREFERENCE: f64 = 0.8;
 
 fn bilinear(img: &[f32], w: usize, h: usize, x: f64, y: f64) -> Option<f32> {
     if !(x >= 0.0 && y >= 0.0 && x <= (w - 1) as f64 && y <= (h - 1) as f64) {
@@ -105,55 +117,44 @@ fn solve<const N: usize>(mut m: [[f64; 6]; N]) -> Option<[f64; N]> {
     x.iter().all(|v| v.is_finite()).then_some(x)
 }
 
-/// A conic `A x^2 + B xy + C y^2 + D x + E y - 1 = 0` in coordinates centred at (ox, oy) and
-/// scaled by `s`.
+/// An ellipse with centre `(x, y)`, semi-major axis `a`, axis ratio `q = b / a` and the major
+/// axis at angle `theta` from the x axis.
 #[derive(Debug, Clone, Copy)]
-struct Conic {
-    c: [f64; 5],
-    ox: f64,
-    oy: f64,
-    s: f64,
+struct Ellipse {
+    x: f64,
+    y: f64,
+    a: f64,
+    q: f64,
+    theta: f64,
 }
 
-impl Conic {
-    fn local(&self, x: f64, y: f64) -> (f64, f64) {
-        ((x - self.ox) / self.s, (y - self.oy) / self.s)
-    }
-
-    /// Sampson (first-order geometric) distance in pixels.
-    fn distance(&self, x: f64, y: f64) -> f64 {
-        let (u, v) = self.local(x, y);
-        let [a, b, c, d, e] = self.c;
-        let q = a * u * u + b * u * v + c * v * v + d * u + e * v - 1.0;
-        let gx = 2.0 * a * u + b * v + d;
-        let gy = b * u + 2.0 * c * v + e;
-        let g = (gx * gx + gy * gy).sqrt();
-        if g > 0.0 {
-            self.s * q / g
-        } else {
-            f64::INFINITY
+impl Ellipse {
+    fn from_params(p: [f64; 5]) -> Self {
+        Self {
+            x: p[0],
+            y: p[1],
+            a: p[2],
+            q: p[3],
+            theta: p[4],
         }
     }
 
-    /// Centre and semi-axes, if the conic is a real ellipse.
-    fn ellipse(&self) -> Option<(f64, f64, f64, f64)> {
-        let [a, b, c, d, e] = self.c;
-        let det = 4.0 * a * c - b * b;
-        if det <= 0.0 {
-            return None;
-        }
-        let u0 = (b * e - 2.0 * c * d) / det;
-        let v0 = (b * d - 2.0 * a * e) / det;
-        let f0 = a * u0 * u0 + b * u0 * v0 + c * v0 * v0 + d * u0 + e * v0 - 1.0;
-        let mean = 0.5 * (a + c);
-        let spread = (0.25 * (a - c) * (a - c) + 0.25 * b * b).sqrt();
-        let (l1, l2) = (mean - spread, mean + spread);
-        if !(l1 > 0.0 && l2 > 0.0 && f0 < 0.0) {
-            return None;
-        }
-        let major = (-f0 / l1).sqrt() * self.s;
-        let minor = (-f0 / l2).sqrt() * self.s;
-        Some((self.ox + u0 * self.s, self.oy + v0 * self.s, major, minor))
+    fn params(&self) -> [f64; 5] {
+        [self.x, self.y, self.a, self.q, self.theta]
+    }
+
+    /// Sampson (first-order geometric) distance of `(px, py)` to the ellipse, in the same units.
+    fn distance(&self, px: f64, py: f64) -> f64 {
+        let (sin, cos) = self.theta.sin_cos();
+        let (dx, dy) = (px - self.x, py - self.y);
+        let u = (cos * dx + sin * dy) / self.a;
+        let v = (-sin * dx + cos * dy) / (self.q * self.a);
+        let f = u * u + v * v - 1.0;
+        // |grad F| in image coordinates: the (u, v) gradient scaled back by the axes.
+        let gu = 2.0 * u / self.a;
+        let gv = 2.0 * v / (self.q * self.a);
+        let g = gu.hypot(gv);
+        if g > 0.0 { f / g } else { f64::INFINITY }
     }
 }
 
@@ -254,7 +255,7 @@ impl LimbFitter {
         for _ in 0..5 {
             let fit = match shape {
                 LimbShape::Circle => self.fit_circle(search),
-                LimbShape::Ellipse => self.fit_ellipse(search),
+                LimbShape::Ellipse { min_axis_ratio } => self.fit_ellipse(search, min_axis_ratio),
             }?;
             // Residuals and a 3-MAD rejection.
             self.residuals.clear();
@@ -360,66 +361,177 @@ impl LimbFitter {
         })
     }
 
-    #[allow(clippy::needless_range_loop)]
-    fn fit_ellipse(&self, s: &LimbSearch) -> Option<Fitted> {
-        let mut m = [[0.0; 6]; 5];
-        for (&(px, py), _) in self.points.iter().zip(&self.active).filter(|(_, a)| **a) {
-            let (x, y) = ((px - s.x) / s.radius, (py - s.y) / s.radius);
-            let row = [x * x, x * y, y * y, x, y];
-            for i in 0..5 {
-                for j in 0..5 {
-                    m[i][j] += row[i] * row[j];
-                }
-                m[i][5] += row[i];
+    /// Bounded Levenberg-Marquardt fit of an [`Ellipse`] with `q` in `[min_ratio, 1]`, started
+    /// from the circle fit with the major axis along and across the sun direction; the start with
+    /// the smaller residual wins. A free conic (5 unconstrained coefficients) wanders far off on
+    /// a rough half-limb, which alone cannot tell an elongated ellipse from a round one; the
+    /// axis-ratio bound is what the body's shape allows (an oblate spheroid seen equator-on to
+    /// pole-on).
+    fn fit_ellipse(&self, s: &LimbSearch, min_ratio: f64) -> Option<Fitted> {
+        let Fitted::Circle { x, y, r } = self.fit_circle(s)? else {
+            return None;
+        };
+        // Normalised coordinates around the search centre keep the normal matrix well scaled.
+        let norm = |p: f64, o: f64| (p - o) / s.radius;
+        let sun_angle = s.sun_y.atan2(s.sun_x);
+        let q0 = 0.5 * (1.0 + min_ratio);
+        let mut best: Option<(f64, Ellipse)> = None;
+        for theta in [sun_angle, sun_angle + std::f64::consts::FRAC_PI_2] {
+            let start = Ellipse {
+                x: norm(x, s.x),
+                y: norm(y, s.y),
+                a: r / s.radius,
+                q: q0,
+                theta,
+            };
+            if let Some(fit) = self.levenberg_marquardt(s, start, min_ratio)
+                && best.is_none_or(|(cost, _)| fit.0 < cost)
+            {
+                best = Some(fit);
             }
         }
-        let c = solve(m)?;
-        let conic = Conic {
-            c,
-            ox: s.x,
-            oy: s.y,
-            s: s.radius,
+        let (cost, e) = best?;
+        // Occam: a round limb (a sphere, or an oblate body seen pole-on) is reported as the
+        // circle unless the ellipse explains the points clearly better; on a half-limb the extra
+        // two parameters otherwise trade the centre against the axis ratio at the sub-pixel level.
+        let round = Ellipse {
+            x: norm(x, s.x),
+            y: norm(y, s.y),
+            a: r / s.radius,
+            q: 1.0,
+            theta: 0.0,
         };
-        let (x, y, major, minor) = conic.ellipse()?;
-        Some(Fitted::Ellipse {
-            conic,
-            x,
-            y,
-            major,
-            minor,
-        })
+        let e = if cost > ROUND_PREFERENCE * self.ellipse_cost(s, &round) {
+            round
+        } else {
+            e
+        };
+        let ellipse = Ellipse {
+            x: s.x + e.x * s.radius,
+            y: s.y + e.y * s.radius,
+            a: e.a * s.radius,
+            ..e
+        };
+        Some(Fitted::Ellipse(ellipse))
+    }
+
+    /// Sum of squared distances of the active points (normalised coordinates) to `e`.
+    fn ellipse_cost(&self, s: &LimbSearch, e: &Ellipse) -> f64 {
+        self.points
+            .iter()
+            .zip(&self.active)
+            .filter(|(_, a)| **a)
+            .map(|(&(px, py), _)| {
+                let d = e.distance((px - s.x) / s.radius, (py - s.y) / s.radius);
+                d * d
+            })
+            .sum()
+    }
+
+    /// Levenberg-Marquardt with a forward-difference Jacobian; returns the final cost and fit.
+    #[allow(clippy::needless_range_loop)]
+    fn levenberg_marquardt(
+        &self,
+        s: &LimbSearch,
+        start: Ellipse,
+        min_ratio: f64,
+    ) -> Option<(f64, Ellipse)> {
+        const STEP: f64 = 1e-6;
+        let clamp = |mut p: [f64; 5]| {
+            p[2] = p[2].max(1e-3);
+            p[3] = p[3].clamp(min_ratio, 1.0);
+            p
+        };
+        let mut e = start;
+        let mut cost = self.ellipse_cost(s, &e);
+        let mut lambda = 1e-3;
+        for _ in 0..60 {
+            let p = e.params();
+            let mut m = [[0.0; 6]; 5];
+            for (&(px, py), _) in self.points.iter().zip(&self.active).filter(|(_, a)| **a) {
+                let (u, v) = ((px - s.x) / s.radius, (py - s.y) / s.radius);
+                let d = e.distance(u, v);
+                let mut jac = [0.0; 5];
+                for k in 0..5 {
+                    let mut pk = p;
+                    pk[k] += STEP;
+                    jac[k] = (Ellipse::from_params(pk).distance(u, v) - d) / STEP;
+                }
+                for i in 0..5 {
+                    for j in 0..5 {
+                        m[i][j] += jac[i] * jac[j];
+                    }
+                    m[i][5] -= jac[i] * d;
+                }
+            }
+            let mut improved = false;
+            while lambda < 1e8 {
+                let mut damped = m;
+                for i in 0..5 {
+                    damped[i][i] += lambda * (m[i][i] + 1e-9);
+                }
+                let Some(mut step) = solve(damped) else {
+                    lambda *= 10.0;
+                    continue;
+                };
+                // Active set: a ratio at its bound that the step would push outside stays there,
+                // and the other four parameters take the step that is best with it held.
+                let at_bound = p[3] <= min_ratio || p[3] >= 1.0;
+                let q_next = p[3] + step[3];
+                if at_bound && (q_next < min_ratio || q_next > 1.0) {
+                    for i in 0..5 {
+                        damped[i][3] = 0.0;
+                        damped[3][i] = 0.0;
+                    }
+                    damped[3][3] = 1.0;
+                    damped[3][5] = 0.0;
+                    let Some(held) = solve(damped) else {
+                        lambda *= 10.0;
+                        continue;
+                    };
+                    step = held;
+                }
+                let mut trial = p;
+                for k in 0..5 {
+                    trial[k] += step[k];
+                }
+                let candidate = Ellipse::from_params(clamp(trial));
+                let trial_cost = self.ellipse_cost(s, &candidate);
+                if trial_cost.is_finite() && trial_cost < cost {
+                    let gain = cost - trial_cost;
+                    e = candidate;
+                    cost = trial_cost;
+                    lambda = (lambda * 0.3).max(1e-9);
+                    improved = gain > 1e-12 * cost.max(1e-30);
+                    break;
+                }
+                lambda *= 10.0;
+            }
+            if !improved {
+                break;
+            }
+        }
+        cost.is_finite().then_some((cost, e))
     }
 }
 
 enum Fitted {
-    Circle {
-        x: f64,
-        y: f64,
-        r: f64,
-    },
-    Ellipse {
-        conic: Conic,
-        x: f64,
-        y: f64,
-        major: f64,
-        minor: f64,
-    },
+    Circle { x: f64, y: f64, r: f64 },
+    Ellipse(Ellipse),
 }
 
 impl Fitted {
     fn distance(&self, px: f64, py: f64) -> f64 {
         match self {
             Fitted::Circle { x, y, r } => (px - x).hypot(py - y) - r,
-            Fitted::Ellipse { conic, .. } => conic.distance(px, py),
+            Fitted::Ellipse(e) => e.distance(px, py),
         }
     }
 
     fn geometry(&self) -> (f64, f64, f64, f64) {
         match *self {
             Fitted::Circle { x, y, r } => (x, y, r, r),
-            Fitted::Ellipse {
-                x, y, major, minor, ..
-            } => (x, y, major, minor),
+            Fitted::Ellipse(e) => (e.x, e.y, e.a, e.q * e.a),
         }
     }
 }
@@ -488,7 +600,15 @@ mod tests {
         }
         let mut fitter = LimbFitter::new(1440);
         let fit = fitter
-            .fit(&img, w, h, &search(93.0, 82.0, 62.0), LimbShape::Ellipse)
+            .fit(
+                &img,
+                w,
+                h,
+                &search(93.0, 82.0, 62.0),
+                LimbShape::Ellipse {
+                    min_axis_ratio: 0.6,
+                },
+            )
             .unwrap();
         assert!(fit.points_used < fit.points_found);
         // A half arc pins an ellipse less tightly than a circle: 0.2 px with the blob rejected.

@@ -81,7 +81,7 @@ fn default_config_ellipse_fit_on_dark_sky_spheres() {
     assert!(!body.is_spherical());
     // A sphere read as Didymos: the limb ellipse's semi-major axis is the sphere's radius, and the
     // report gives the mean radius, semi-major * mean / equatorial diameter.
-    // All but the small low-phase sphere, see the next test.
+    // All but the small low-phase sphere, which the next test runs on its own.
     let cases: Vec<_> = CASES.iter().copied().filter(|c| c.2 != 80.0).collect();
     check_all(
         &config,
@@ -90,11 +90,10 @@ fn default_config_ellipse_fit_on_dark_sky_spheres() {
     );
 }
 
-/// Known failure, left for follow-up: the ellipse limb fit on a small (80 px) sphere at 30 deg
-/// phase is off by (+1.4, -2.0) px, radius +2.1 px (the circle fit on the same image is right):
-/// the short lit limb arc leaves the 5-parameter ellipse poorly conditioned.
+/// The small low-phase sphere: its short lit arc once left a free 5-coefficient conic (1.4, -2.0)
+/// px off; the axis-ratio-bounded ellipse, which keeps the circle unless the ellipse fits clearly
+/// better, meets the same tolerance as the other cases.
 #[test]
-#[ignore = "known: ellipse limb fit on a small low-phase sphere is 2 px off"]
 fn default_config_ellipse_fit_on_a_small_low_phase_sphere() {
     let config = ClambConfig::default();
     let body = config.body();
