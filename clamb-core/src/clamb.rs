@@ -327,7 +327,12 @@ impl Clamb {
             None => None,
         };
         let full_scale = image.bit_depth().max_value();
-        let saturated = image.pixels().iter().filter(|&&p| p == full_scale).count();
+        // Counted in u16 lanes over chunks short enough not to overflow them.
+        let saturated: usize = image
+            .pixels()
+            .chunks(u16::MAX as usize)
+            .map(|c| c.iter().map(|&p| (p == full_scale) as u16).sum::<u16>() as usize)
+            .sum();
         let saturated_fraction = saturated as f64 / image.pixels().len() as f64;
         if saturated_fraction > self.config.max_saturated_fraction {
             return Err(ClambError::SaturatedImage {
@@ -575,32 +580,44 @@ impl Clamb {
         }
     }
 
+    /// Row by row: the row maximum as independent lane maxima and the lit count as a branch-free
+    /// sum (both vectorise), then the first and last lit pixel only on rows that have one.
     fn lit_stats(&self, threshold: f32) -> LitStats {
+        const LANES: usize = 8;
         let (w, h) = (self.work_width, self.work_height);
         let mut count = 0u32;
         let mut at_border = false;
-        let mut max = f32::MIN;
+        let mut lanes = [f32::MIN; LANES];
         let mut bounds = [usize::MAX, 0, usize::MAX, 0];
         for (y, row) in self.work.chunks_exact(w).enumerate() {
-            let edge_row = y == 0 || y + 1 == h;
-            for (x, &v) in row.iter().enumerate() {
-                max = max.max(v);
-                if v > threshold {
-                    count += 1;
-                    at_border |= edge_row || x == 0 || x + 1 == w;
-                    bounds = [
-                        bounds[0].min(x),
-                        bounds[1].max(x),
-                        bounds[2].min(y),
-                        bounds[3].max(y),
-                    ];
+            let mut chunks = row.chunks_exact(LANES);
+            for chunk in &mut chunks {
+                for (m, &v) in lanes.iter_mut().zip(chunk) {
+                    *m = m.max(v);
                 }
             }
+            for (m, &v) in lanes.iter_mut().zip(chunks.remainder()) {
+                *m = m.max(v);
+            }
+            let lit = row.iter().map(|&v| (v > threshold) as u32).sum::<u32>();
+            if lit == 0 {
+                continue;
+            }
+            count += lit;
+            let first = row.iter().position(|&v| v > threshold).unwrap_or(0);
+            let last = row.iter().rposition(|&v| v > threshold).unwrap_or(w - 1);
+            at_border |= y == 0 || y + 1 == h || first == 0 || last + 1 == w;
+            bounds = [
+                bounds[0].min(first),
+                bounds[1].max(last),
+                bounds[2].min(y),
+                bounds[3].max(y),
+            ];
         }
         LitStats {
             count,
             at_border,
-            max,
+            max: lanes.iter().fold(f32::MIN, |m, &v| m.max(v)),
             bounds,
         }
     }

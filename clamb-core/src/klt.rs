@@ -182,6 +182,8 @@ fn level_sizes(width: usize, height: usize, levels: usize) -> Vec<(usize, usize)
 const NO_FEATURE: u32 = u32::MAX;
 /// Largest patch side: the largest window plus the gradient border.
 const MAX_PATCH: usize = 63 + 2;
+/// Pixels tested at once by the non-maximum suppression (bits of its mask).
+const NMS_BLOCK: usize = 32;
 /// Corners a grid cell of side `min_distance` can hold while pairwise `min_distance` apart.
 const GRID_SLOTS: usize = 4;
 
@@ -212,9 +214,15 @@ pub struct KltTracker {
     patch: LkScratch,
 }
 
-/// Patches of one Lucas-Kanade solve.
+/// Lanes of the Lucas-Kanade sums: window rows are padded to a multiple of this, so the sums run
+/// as independent partial sums that the compiler vectorises.
+const LANES: usize = 8;
+
+/// Patches of one Lucas-Kanade solve. `template`, `grad_x`, `grad_y` and `warped` hold `window`
+/// rows of `stride` values (`window` rounded up to [`LANES`]); the padding columns stay zero.
 #[derive(Debug)]
 struct LkScratch {
+    stride: usize,
     extended: Vec<f32>,
     template: Vec<f32>,
     grad_x: Vec<f32>,
@@ -247,7 +255,8 @@ impl KltTracker {
         let spacing = config.min_distance.max(1.0);
         let grid_w = (width as f32 / spacing).ceil() as usize + 1;
         let grid_h = (height as f32 / spacing).ceil() as usize + 1;
-        let n = window * window;
+        let stride = window.next_multiple_of(LANES);
+        let n = window * stride;
         let extended = (window + 2) * (window + 2);
         Ok(Self {
             width,
@@ -267,6 +276,7 @@ impl KltTracker {
             corners: Vec::with_capacity(config.max_features as usize),
             features: Vec::with_capacity(config.max_features as usize),
             patch: LkScratch {
+                stride,
                 extended: vec![0.0; extended],
                 template: vec![0.0; n],
                 grad_x: vec![0.0; n],
@@ -474,17 +484,36 @@ impl KltTracker {
             let (ul, uc, ur) = (view(0, 0), view(0, 1), view(0, 2));
             let (ml, mc, mr) = (view(1, 0), view(1, 1), view(1, 2));
             let (dl, dc, dr) = (view(2, 0), view(2, 1), view(2, 2));
-            for i in 0..span {
+            // Strictly above the neighbours before it in raster order, not below the ones after
+            // it: exactly one pixel of a plateau survives. The test runs branch-free on blocks
+            // of NMS_BLOCK pixels into a bit mask (it vectorises); only the maxima are visited.
+            let keep = |i: usize| {
                 let v = mc[i];
-                // Strictly above the neighbours before it in raster order, not below the ones
-                // after it: exactly one pixel of a plateau survives.
-                if v < threshold || v <= ml[i] || v < mr[i] {
-                    continue;
-                }
-                let before = v > ul[i] && v > uc[i] && v > ur[i];
-                let after = v >= dl[i] && v >= dc[i] && v >= dr[i];
-                if before && after {
-                    self.candidates.push((v, (y * w + margin + i) as u32));
+                // The response is finite (sums of products of finite pixels), so these are the
+                // plain negations of "below threshold or not above its row neighbours".
+                (v >= threshold)
+                    & (v > ml[i])
+                    & (v >= mr[i])
+                    & (v > ul[i])
+                    & (v > uc[i])
+                    & (v > ur[i])
+                    & (v >= dl[i])
+                    & (v >= dc[i])
+                    & (v >= dr[i])
+            };
+            for start in (0..span).step_by(NMS_BLOCK) {
+                let bits =
+                    |len: usize| (0..len).fold(0u32, |m, k| m | (keep(start + k) as u32) << k);
+                // A constant trip count on full blocks lets the compiler unroll and vectorise.
+                let mut mask = if start + NMS_BLOCK <= span {
+                    bits(NMS_BLOCK)
+                } else {
+                    bits(span - start)
+                };
+                while mask != 0 {
+                    let i = start + mask.trailing_zeros() as usize;
+                    mask &= mask - 1;
+                    self.candidates.push((mc[i], (y * w + margin + i) as u32));
                 }
             }
         }
@@ -560,6 +589,7 @@ impl KltTracker {
                 px - half - 1.0,
                 py - half - 1.0,
                 win + 2,
+                win + 2,
                 &mut scratch.extended,
             );
             let (a, b, c) = scharr_template(scratch, win);
@@ -579,21 +609,15 @@ impl KltTracker {
                 if !inside {
                     return None;
                 }
-                sample_patch(
+                let (bx, by) = mismatch_at(
                     &to.levels[level],
                     lw,
                     lh,
                     qx - half,
                     qy - half,
                     win,
-                    &mut scratch.warped,
+                    scratch,
                 );
-                let (mut bx, mut by) = (0f32, 0f32);
-                for i in 0..win * win {
-                    let e = scratch.template[i] - scratch.warped[i];
-                    bx += e * scratch.grad_x[i];
-                    by += e * scratch.grad_y[i];
-                }
                 let ex = (c * bx - b * by) / det;
                 let ey = (a * by - b * bx) / det;
                 if !(ex.is_finite() && ey.is_finite()) {
@@ -629,9 +653,11 @@ impl KltTracker {
             tx - half,
             ty - half,
             win,
+            scratch.stride,
             &mut scratch.warped,
         );
-        Some((tx, ty, correlation(&scratch.template, &scratch.warped)))
+        let quality = correlation(&scratch.template, &scratch.warped, win, scratch.stride);
+        Some((tx, ty, quality))
     }
 }
 
@@ -676,15 +702,16 @@ fn grid_accepts(
 /// extended patch.
 fn scharr_template(scratch: &mut LkScratch, win: usize) -> (f32, f32, f32) {
     let stride = win + 2;
+    let out_stride = scratch.stride;
     let e = &scratch.extended;
     let (mut a, mut b, mut c) = (0f32, 0f32, 0f32);
     for j in 0..win {
         let r0 = &e[j * stride..(j + 1) * stride];
         let r1 = &e[(j + 1) * stride..(j + 2) * stride];
         let r2 = &e[(j + 2) * stride..(j + 3) * stride];
-        let t = &mut scratch.template[j * win..(j + 1) * win];
-        let ix = &mut scratch.grad_x[j * win..(j + 1) * win];
-        let iy = &mut scratch.grad_y[j * win..(j + 1) * win];
+        let t = &mut scratch.template[j * out_stride..][..win];
+        let ix = &mut scratch.grad_x[j * out_stride..][..win];
+        let iy = &mut scratch.grad_y[j * out_stride..][..win];
         for i in 0..win {
             let gx = (3.0 * (r0[i + 2] - r0[i])
                 + 10.0 * (r1[i + 2] - r1[i])
@@ -705,25 +732,28 @@ fn scharr_template(scratch: &mut LkScratch, win: usize) -> (f32, f32, f32) {
     (a, b, c)
 }
 
-/// Bilinear samples of `image` (lw x lh) at (x0 + i, y0 + j), i, j < n, into `out` (n x n). All
-/// samples share one sub-pixel fraction; outside the image the border pixels are repeated.
-fn sample_patch(image: &[f32], lw: usize, lh: usize, x0: f32, y0: f32, n: usize, out: &mut [f32]) {
-    let (fx0, fy0) = (x0.floor(), y0.floor());
-    let (fx, fy) = (x0 - fx0, y0 - fy0);
-    let (w00, w01, w10, w11) = (
-        (1.0 - fx) * (1.0 - fy),
-        fx * (1.0 - fy),
-        (1.0 - fx) * fy,
-        fx * fy,
-    );
-    let (ix, iy) = (fx0 as isize, fy0 as isize);
-    let out = &mut out[..n * n];
+/// Bilinear samples of `image` (lw x lh) at (x0 + i, y0 + j), i, j < n, into `out` (n rows of
+/// `stride` values, the first n of each written). All samples share one sub-pixel fraction;
+/// outside the image the border pixels are repeated.
+#[allow(clippy::too_many_arguments)]
+fn sample_patch(
+    image: &[f32],
+    lw: usize,
+    lh: usize,
+    x0: f32,
+    y0: f32,
+    n: usize,
+    stride: usize,
+    out: &mut [f32],
+) {
+    let ((w00, w01, w10, w11), ix, iy) = bilinear_weights(x0, y0);
+    let out = &mut out[..n * stride];
     if ix >= 0 && iy >= 0 && (ix as usize) + n < lw && (iy as usize) + n < lh {
         let (ix, iy) = (ix as usize, iy as usize);
         for j in 0..n {
             let r0 = &image[(iy + j) * lw + ix..][..n + 1];
             let r1 = &image[(iy + j + 1) * lw + ix..][..n + 1];
-            let o = &mut out[j * n..(j + 1) * n];
+            let o = &mut out[j * stride..][..n];
             for i in 0..n {
                 o[i] = w00 * r0[i] + w01 * r0[i + 1] + w10 * r1[i] + w11 * r1[i + 1];
             }
@@ -738,7 +768,7 @@ fn sample_patch(image: &[f32], lw: usize, lh: usize, x0: f32, y0: f32, n: usize,
         }
         for j in 0..n {
             let (r0, r1) = (rows[j], rows[j + 1]);
-            let o = &mut out[j * n..(j + 1) * n];
+            let o = &mut out[j * stride..][..n];
             for i in 0..n {
                 let (c0, c1) = (columns[i], columns[i + 1]);
                 o[i] = w00 * image[r0 + c0]
@@ -750,16 +780,100 @@ fn sample_patch(image: &[f32], lw: usize, lh: usize, x0: f32, y0: f32, n: usize,
     }
 }
 
-/// Zero-mean normalised cross-correlation of two patches (0 when either is flat).
-fn correlation(a: &[f32], b: &[f32]) -> f32 {
-    let n = a.len() as f32;
-    let (ma, mb) = (a.iter().sum::<f32>() / n, b.iter().sum::<f32>() / n);
+/// Bilinear weights (w00, w01, w10, w11) and the integer corner of a patch starting at (x0, y0).
+#[inline(always)]
+fn bilinear_weights(x0: f32, y0: f32) -> ((f32, f32, f32, f32), isize, isize) {
+    let (fx0, fy0) = (x0.floor(), y0.floor());
+    let (fx, fy) = (x0 - fx0, y0 - fy0);
+    (
+        (
+            (1.0 - fx) * (1.0 - fy),
+            fx * (1.0 - fy),
+            (1.0 - fx) * fy,
+            fx * fy,
+        ),
+        fx0 as isize,
+        fy0 as isize,
+    )
+}
+
+/// [`mismatch`] of the patch of `image` (lw x lh) starting at (x0, y0). Where the padded window
+/// is inside the image the bilinear samples are blended on the fly into the same partial sums
+/// (same weights, same lanes, same order: the same sums as sampling into
+/// `warped` first, which is what happens near the border).
+fn mismatch_at(
+    image: &[f32],
+    lw: usize,
+    lh: usize,
+    x0: f32,
+    y0: f32,
+    win: usize,
+    scratch: &mut LkScratch,
+) -> (f32, f32) {
+    let stride = scratch.stride;
+    let ((w00, w01, w10, w11), ix, iy) = bilinear_weights(x0, y0);
+    if ix >= 0 && iy >= 0 && (ix as usize) + stride < lw && (iy as usize) + win < lh {
+        let (ix, iy) = (ix as usize, iy as usize);
+        let (mut sx, mut sy) = ([0f32; LANES], [0f32; LANES]);
+        for j in 0..win {
+            let r0 = &image[(iy + j) * lw + ix..][..stride + 1];
+            let r1 = &image[(iy + j + 1) * lw + ix..][..stride + 1];
+            let t = &scratch.template[j * stride..][..stride];
+            let gx = &scratch.grad_x[j * stride..][..stride];
+            let gy = &scratch.grad_y[j * stride..][..stride];
+            for c in 0..stride / LANES {
+                for l in 0..LANES {
+                    let i = c * LANES + l;
+                    let v = w00 * r0[i] + w01 * r0[i + 1] + w10 * r1[i] + w11 * r1[i + 1];
+                    let e = t[i] - v;
+                    sx[l] += e * gx[i];
+                    sy[l] += e * gy[i];
+                }
+            }
+        }
+        return (sx.iter().sum(), sy.iter().sum());
+    }
+    sample_patch(image, lw, lh, x0, y0, win, stride, &mut scratch.warped);
+    mismatch(scratch)
+}
+
+/// The image mismatch vector of one Lucas-Kanade iteration: the sums over the window of
+/// `(template - warped) * grad_x` and `* grad_y`, as [`LANES`] partial sums (the padding columns
+/// have zero gradient and add nothing).
+fn mismatch(scratch: &LkScratch) -> (f32, f32) {
+    let (mut sx, mut sy) = ([0f32; LANES], [0f32; LANES]);
+    for (((t, w), gx), gy) in (scratch.template.chunks_exact(LANES))
+        .zip(scratch.warped.chunks_exact(LANES))
+        .zip(scratch.grad_x.chunks_exact(LANES))
+        .zip(scratch.grad_y.chunks_exact(LANES))
+    {
+        for l in 0..LANES {
+            let e = t[l] - w[l];
+            sx[l] += e * gx[l];
+            sy[l] += e * gy[l];
+        }
+    }
+    (sx.iter().sum(), sy.iter().sum())
+}
+
+/// Zero-mean normalised cross-correlation of two `win x win` patches stored with row `stride`
+/// (0 when either is flat).
+fn correlation(a: &[f32], b: &[f32], win: usize, stride: usize) -> f32 {
+    let n = (win * win) as f32;
+    let row_sum = |v: &[f32]| -> f32 {
+        v.chunks_exact(stride)
+            .map(|r| r[..win].iter().sum::<f32>())
+            .sum()
+    };
+    let (ma, mb) = (row_sum(a) / n, row_sum(b) / n);
     let (mut ab, mut aa, mut bb) = (0f32, 0f32, 0f32);
-    for (&x, &y) in a.iter().zip(b) {
-        let (x, y) = (x - ma, y - mb);
-        ab += x * y;
-        aa += x * x;
-        bb += y * y;
+    for (ra, rb) in a.chunks_exact(stride).zip(b.chunks_exact(stride)) {
+        for (&x, &y) in ra[..win].iter().zip(&rb[..win]) {
+            let (x, y) = (x - ma, y - mb);
+            ab += x * y;
+            aa += x * x;
+            bb += y * y;
+        }
     }
     let d = (aa * bb).sqrt();
     if d > 0.0 { ab / d } else { 0.0 }

@@ -104,59 +104,66 @@ pub fn calibrate_bin_into(
     }
 }
 
-#[derive(Clone, Copy)]
-enum Rank {
-    Min,
-    Max,
-}
-
-impl Rank {
-    fn pick(self, a: f32, b: f32) -> f32 {
-        match self {
-            Rank::Min => a.min(b),
-            Rank::Max => a.max(b),
-        }
+/// One pass of a 3-tap running min or max, `pick` being `f32::min` or `f32::max` (which skip a
+/// NaN operand, so the result is the rank over the non-NaN values whatever the order).
+#[inline(always)]
+fn pick3(pick: impl Fn(f32, f32) -> f32 + Copy, a: &[f32], b: &[f32], c: &[f32], out: &mut [f32]) {
+    for (((o, &a), &b), &c) in out.iter_mut().zip(a).zip(b).zip(c) {
+        *o = pick(pick(b, a), c);
     }
 }
 
-/// 3 x 3 min or max filter in place, separable; the window is clipped at the image border.
-/// `row_a` and `row_b` are scratch rows of at least `width` values.
+/// 3 x 3 min or max filter in place, separable (a 3-tap pass along the rows, then one along the
+/// columns); the window is clipped at the image border. Branch-free inner loops over whole rows,
+/// so they vectorise. `row_a` and `row_b` are scratch rows of at least `width` values.
 fn rank3x3(
     img: &mut [f32],
     width: usize,
     height: usize,
-    rank: Rank,
+    pick: impl Fn(f32, f32) -> f32 + Copy,
     row_a: &mut [f32],
     row_b: &mut [f32],
 ) {
-    // Horizontal pass.
-    for row in img.chunks_exact_mut(width) {
-        row_a[..width].copy_from_slice(row);
-        let src = &row_a[..width];
-        for x in 0..width {
-            let mut v = src[x];
-            if x > 0 {
-                v = rank.pick(v, src[x - 1]);
-            }
-            if x + 1 < width {
-                v = rank.pick(v, src[x + 1]);
-            }
-            row[x] = v;
+    let w = width;
+    if w == 0 || height == 0 {
+        return;
+    }
+    // Horizontal pass: interior pixels from three shifted views, the two end pixels clipped.
+    if w > 1 {
+        for row in img.chunks_exact_mut(w) {
+            let src = &mut row_a[..w];
+            src.copy_from_slice(row);
+            let src = &*src;
+            pick3(
+                pick,
+                &src[..w - 2],
+                &src[1..w - 1],
+                &src[2..],
+                &mut row[1..w - 1],
+            );
+            row[0] = pick(src[0], src[1]);
+            row[w - 1] = pick(src[w - 1], src[w - 2]);
         }
     }
     // Vertical pass: `prev` keeps the original previous row, `cur` the original current row.
-    let (mut prev, mut cur) = (row_a, row_b);
+    let (mut prev, mut cur) = (&mut row_a[..w], &mut row_b[..w]);
     for y in 0..height {
-        cur[..width].copy_from_slice(&img[y * width..(y + 1) * width]);
-        for x in 0..width {
-            let mut v = cur[x];
-            if y > 0 {
-                v = rank.pick(v, prev[x]);
+        let (head, tail) = img.split_at_mut((y + 1) * w);
+        let out = &mut head[y * w..];
+        cur.copy_from_slice(out);
+        match (y > 0, y + 1 < height) {
+            (true, true) => pick3(pick, prev, cur, &tail[..w], out),
+            (true, false) => {
+                for ((o, &c), &p) in out.iter_mut().zip(cur.iter()).zip(prev.iter()) {
+                    *o = pick(c, p);
+                }
             }
-            if y + 1 < height {
-                v = rank.pick(v, img[(y + 1) * width + x]);
+            (false, true) => {
+                for ((o, &c), &n) in out.iter_mut().zip(cur.iter()).zip(&tail[..w]) {
+                    *o = pick(c, n);
+                }
             }
-            img[y * width + x] = v;
+            (false, false) => {}
         }
         std::mem::swap(&mut prev, &mut cur);
     }
@@ -164,8 +171,8 @@ fn rank3x3(
 
 /// 3 x 3 grey opening (erosion, then dilation) in place.
 pub fn open3x3(img: &mut [f32], width: usize, height: usize, row_a: &mut [f32], row_b: &mut [f32]) {
-    rank3x3(img, width, height, Rank::Min, row_a, row_b);
-    rank3x3(img, width, height, Rank::Max, row_a, row_b);
+    rank3x3(img, width, height, f32::min, row_a, row_b);
+    rank3x3(img, width, height, f32::max, row_a, row_b);
 }
 
 /// Block mean over `factor x factor` pixels of `src` (`width x height`) into `dst`; trailing rows
@@ -186,8 +193,19 @@ pub fn bin_into(
         let out = &mut dst[by * bw..(by + 1) * bw];
         for y in by * factor..(by + 1) * factor {
             let row = &src[y * width..y * width + bw * factor];
-            for (o, block) in out.iter_mut().zip(row.chunks_exact(factor)) {
-                *o += block.iter().sum::<f32>();
+            match factor {
+                2 => add_block_sums::<2>(row, out),
+                3 => add_block_sums::<3>(row, out),
+                4 => add_block_sums::<4>(row, out),
+                5 => add_block_sums::<5>(row, out),
+                6 => add_block_sums::<6>(row, out),
+                7 => add_block_sums::<7>(row, out),
+                8 => add_block_sums::<8>(row, out),
+                _ => {
+                    for (o, block) in out.iter_mut().zip(row.chunks_exact(factor)) {
+                        *o += block.iter().sum::<f32>();
+                    }
+                }
             }
         }
     }
@@ -196,6 +214,17 @@ pub fn bin_into(
         *v *= scale;
     }
     (bw, bh)
+}
+
+/// `out[i] += row[F i] + ... + row[F i + F - 1]`, summed left to right as `Iterator::sum` does
+/// (so the result is bit for bit the generic loop's); the fixed block length unrolls the sum, so
+/// consecutive blocks overlap instead of waiting on one loop-carried chain.
+#[inline(always)]
+fn add_block_sums<const F: usize>(row: &[f32], out: &mut [f32]) {
+    for (o, block) in out.iter_mut().zip(row.chunks_exact(F)) {
+        let block: &[f32; F] = block.try_into().unwrap_or(&[0.0; F]);
+        *o += block.iter().sum::<f32>();
+    }
 }
 
 #[cfg(test)]
@@ -253,6 +282,85 @@ mod tests {
             for x in 0..5 {
                 assert_eq!(img[y * w + x], before[y * w + x], "({x},{y})");
             }
+        }
+    }
+
+    /// Naive 3 x 3 rank filter over the clipped window, the reference for the separable one.
+    fn naive_rank(img: &[f32], w: usize, h: usize, pick: fn(f32, f32) -> f32) -> Vec<f32> {
+        let mut out = vec![0.0; w * h];
+        for y in 0..h {
+            for x in 0..w {
+                let mut v = img[y * w + x];
+                for ny in y.saturating_sub(1)..(y + 2).min(h) {
+                    for nx in x.saturating_sub(1)..(x + 2).min(w) {
+                        v = pick(v, img[ny * w + nx]);
+                    }
+                }
+                out[y * w + x] = v;
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn separable_opening_equals_the_naive_window_on_random_images() {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+        for &(w, h) in &[
+            (1, 1),
+            (1, 7),
+            (7, 1),
+            (2, 2),
+            (3, 5),
+            (17, 13),
+            (64, 33),
+            (255, 4),
+        ] {
+            for integer in [true, false] {
+                let img: Vec<f32> = (0..w * h)
+                    .map(|_| {
+                        if integer {
+                            rng.gen_range(0..256u16) as f32
+                        } else {
+                            rng.gen_range(-1000.0f32..1000.0)
+                        }
+                    })
+                    .collect();
+                let expected = naive_rank(&naive_rank(&img, w, h, f32::min), w, h, f32::max);
+                let mut fast = img.clone();
+                let (mut a, mut b) = (vec![0.0; w], vec![0.0; w]);
+                open3x3(&mut fast, w, h, &mut a, &mut b);
+                assert_eq!(fast, expected, "{w} x {h}, integer {integer}");
+            }
+        }
+    }
+
+    #[test]
+    fn unrolled_binning_equals_the_plain_block_loop_bit_for_bit() {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(8);
+        let (w, h) = (103, 61);
+        let src: Vec<f32> = (0..w * h).map(|_| rng.gen_range(0.0f32..255.0)).collect();
+        for factor in 1..=10 {
+            let (bw, bh) = (w / factor, h / factor);
+            // Reference: every block row summed left to right from zero, rows added in order.
+            let mut expected = vec![0.0f32; bw * bh];
+            for by in 0..bh {
+                for bx in 0..bw {
+                    let mut o = 0.0f32;
+                    for y in by * factor..(by + 1) * factor {
+                        let mut row_sum = 0.0f32;
+                        for x in bx * factor..(bx + 1) * factor {
+                            row_sum += src[y * w + x];
+                        }
+                        o += row_sum;
+                    }
+                    expected[by * bw + bx] = o * (1.0 / (factor * factor) as f32);
+                }
+            }
+            let mut dst = vec![f32::NAN; bw * bh + 3];
+            assert_eq!(bin_into(&src, w, h, factor, &mut dst), (bw, bh));
+            assert_eq!(dst[..bw * bh], expected[..], "factor {factor}");
         }
     }
 
