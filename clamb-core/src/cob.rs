@@ -295,6 +295,8 @@ pub struct CobProcessor {
     /// Compact body index per basin root (NO_LABEL for noise).
     body_of_basin: Vec<u32>,
     roots: Vec<(u32, u32)>,
+    /// Runs of cells of one body along the current cell row: (body, first cell, end cell).
+    runs: Vec<(u32, usize, usize)>,
     bodies: Vec<BodySums>,
 }
 
@@ -346,6 +348,7 @@ impl CobProcessor {
             basin_cells: Vec::with_capacity(cells),
             body_of_basin: Vec::with_capacity(cells),
             roots: Vec::with_capacity(cells),
+            runs: Vec::with_capacity(grid_w),
             bodies: Vec::with_capacity(MAX_BODIES),
         })
     }
@@ -725,65 +728,86 @@ impl CobProcessor {
     }
 
     /// Stage 4: weighted sums of each body's lit pixels, by runs of cells of one body along a row
-    /// (integer sums within a run, relative to its start so they cannot overflow).
+    /// (found once per row of cells). Within a run the sums are of integers relative to its start,
+    /// accumulated in f64 lanes: every term and partial sum is an integer below 2^53 (at most
+    /// 65535 * 4096^3 = 2^52 per lane), so they are exact, as integer sums would be, and vectorise.
     fn accumulate(&mut self, image: &GrayImage, threshold: u16, full_scale: u16) {
-        /// Longest run summed in integers: 65535 * 4096^3 < 2^64.
+        /// Longest run summed at once: keeps every lane sum below 2^53.
         const MAX_RUN: usize = 4096;
+        const LANES: usize = 4;
         let pixels = image.pixels();
         let stride = self.grid_w + 2;
         for y in 0..self.height {
-            let row = &pixels[y * self.width..(y + 1) * self.width];
-            let cells = &self.labels[(y / self.cell + 1) * stride + 1..][..self.grid_w];
-            let body_at = |gx: usize| match cells[gx] {
-                NO_LABEL => NO_LABEL,
-                label => self.body_of_basin[label as usize],
-            };
-            let mut gx = 0;
-            while gx < self.grid_w {
-                let body = body_at(gx);
-                let mut end = gx + 1;
-                while end < self.grid_w && body_at(end) == body {
-                    end += 1;
-                }
-                if body != NO_LABEL {
-                    let (x_start, x_end) = (gx * self.cell, (end * self.cell).min(self.width));
-                    let sums = &mut self.bodies[body as usize];
-                    for x0 in (x_start..x_end).step_by(MAX_RUN) {
-                        let run = &row[x0..(x0 + MAX_RUN).min(x_end)];
-                        let (mut n, mut s0, mut s1, mut s2) = (0u32, 0u64, 0u64, 0u64);
-                        let mut saturated = false;
-                        for (dx, &v) in run.iter().enumerate() {
-                            let lit = v > threshold;
-                            let w = if lit { v as u64 } else { 0 };
-                            let dx = dx as u64;
-                            n += lit as u32;
-                            s0 += w;
-                            s1 += w * dx;
-                            s2 += w * dx * dx;
-                            saturated |= lit && v == full_scale;
-                        }
-                        if n == 0 {
-                            continue;
-                        }
-                        let (xs, fy) = (x0 as f64, y as f64);
-                        let (s0, s1, s2) = (s0 as f64, s1 as f64, s2 as f64);
-                        let wx = s1 + xs * s0;
-                        sums.pixels += n;
-                        sums.w += s0;
-                        sums.wx += wx;
-                        sums.wxx += s2 + 2.0 * xs * s1 + xs * xs * s0;
-                        sums.wy += fy * s0;
-                        sums.wyy += fy * fy * s0;
-                        sums.wxy += fy * wx;
-                        sums.saturated |= saturated;
-                        let last = x0 + run.len() - 1;
-                        sums.touches_border |= y == 0
-                            || y + 1 == self.height
-                            || (x0 == 0 && run[0] > threshold)
-                            || (last + 1 == self.width && run[run.len() - 1] > threshold);
+            if y % self.cell == 0 {
+                let cells = &self.labels[(y / self.cell + 1) * stride + 1..][..self.grid_w];
+                let body_at = |gx: usize| match cells[gx] {
+                    NO_LABEL => NO_LABEL,
+                    label => self.body_of_basin[label as usize],
+                };
+                self.runs.clear();
+                let mut gx = 0;
+                while gx < self.grid_w {
+                    let body = body_at(gx);
+                    let mut end = gx + 1;
+                    while end < self.grid_w && body_at(end) == body {
+                        end += 1;
                     }
+                    if body != NO_LABEL {
+                        self.runs.push((body, gx, end));
+                    }
+                    gx = end;
                 }
-                gx = end;
+            }
+            let row = &pixels[y * self.width..(y + 1) * self.width];
+            for &(body, gx, end) in &self.runs {
+                let (x_start, x_end) = (gx * self.cell, (end * self.cell).min(self.width));
+                let sums = &mut self.bodies[body as usize];
+                for x0 in (x_start..x_end).step_by(MAX_RUN) {
+                    let run = &row[x0..(x0 + MAX_RUN).min(x_end)];
+                    let n = run.iter().map(|&v| (v > threshold) as u32).sum::<u32>();
+                    if n == 0 {
+                        continue;
+                    }
+                    let saturated = run.iter().any(|&v| v > threshold && v == full_scale);
+                    let (mut s0, mut s1, mut s2) = ([0f64; LANES], [0f64; LANES], [0f64; LANES]);
+                    let mut dx = [0f64, 1.0, 2.0, 3.0];
+                    let mut chunks = run.chunks_exact(LANES);
+                    for chunk in &mut chunks {
+                        for l in 0..LANES {
+                            let v = chunk[l];
+                            let w = if v > threshold { v as f64 } else { 0.0 };
+                            let wx = w * dx[l];
+                            s0[l] += w;
+                            s1[l] += wx;
+                            s2[l] += wx * dx[l];
+                            dx[l] += LANES as f64;
+                        }
+                    }
+                    for (l, &v) in chunks.remainder().iter().enumerate() {
+                        let w = if v > threshold { v as f64 } else { 0.0 };
+                        let wx = w * dx[l];
+                        s0[l] += w;
+                        s1[l] += wx;
+                        s2[l] += wx * dx[l];
+                    }
+                    let (xs, fy) = (x0 as f64, y as f64);
+                    let total = |s: [f64; LANES]| (s[0] + s[1]) + (s[2] + s[3]);
+                    let (s0, s1, s2) = (total(s0), total(s1), total(s2));
+                    let wx = s1 + xs * s0;
+                    sums.pixels += n;
+                    sums.w += s0;
+                    sums.wx += wx;
+                    sums.wxx += s2 + 2.0 * xs * s1 + xs * xs * s0;
+                    sums.wy += fy * s0;
+                    sums.wyy += fy * fy * s0;
+                    sums.wxy += fy * wx;
+                    sums.saturated |= saturated;
+                    let last = x0 + run.len() - 1;
+                    sums.touches_border |= y == 0
+                        || y + 1 == self.height
+                        || (x0 == 0 && run[0] > threshold)
+                        || (last + 1 == self.width && run[run.len() - 1] > threshold);
+                }
             }
         }
     }

@@ -818,16 +818,24 @@ fn mismatch_at(
         for j in 0..win {
             let r0 = &image[(iy + j) * lw + ix..][..stride + 1];
             let r1 = &image[(iy + j + 1) * lw + ix..][..stride + 1];
-            let t = &scratch.template[j * stride..][..stride];
-            let gx = &scratch.grad_x[j * stride..][..stride];
-            let gy = &scratch.grad_y[j * stride..][..stride];
-            for c in 0..stride / LANES {
+            fn lanes(v: &[f32]) -> std::slice::ChunksExact<'_, f32> {
+                v.chunks_exact(LANES)
+            }
+            let row = j * stride..(j + 1) * stride;
+            // Whole-lane chunks of the two rows, shifted by 0 and 1, and of the template: plain
+            // vector loads.
+            for (((((a0, a1), b0), b1), (t, gx)), gy) in lanes(&r0[..stride])
+                .zip(lanes(&r0[1..]))
+                .zip(lanes(&r1[..stride]))
+                .zip(lanes(&r1[1..]))
+                .zip(lanes(&scratch.template[row.clone()]).zip(lanes(&scratch.grad_x[row.clone()])))
+                .zip(lanes(&scratch.grad_y[row]))
+            {
                 for l in 0..LANES {
-                    let i = c * LANES + l;
-                    let v = w00 * r0[i] + w01 * r0[i + 1] + w10 * r1[i] + w11 * r1[i + 1];
-                    let e = t[i] - v;
-                    sx[l] += e * gx[i];
-                    sy[l] += e * gy[i];
+                    let v = w00 * a0[l] + w01 * a1[l] + w10 * b0[l] + w11 * b1[l];
+                    let e = t[l] - v;
+                    sx[l] += e * gx[l];
+                    sy[l] += e * gy[l];
                 }
             }
         }
