@@ -797,8 +797,8 @@ fn bilinear_weights(x0: f32, y0: f32) -> ((f32, f32, f32, f32), isize, isize) {
     )
 }
 
-/// [`mismatch`] of the patch of `image` (lw x lh) starting at (x0, y0). Where the padded window
-/// is inside the image the bilinear samples are blended on the fly into the same partial sums
+/// [`mismatch`] of the patch of `image` (lw x lh) starting at (x0, y0). Where the window is
+/// inside the image the bilinear samples are blended on the fly into the same partial sums
 /// (same weights, same lanes, same order: the same sums as sampling into
 /// `warped` first, which is what happens near the border).
 fn mismatch_at(
@@ -812,7 +812,10 @@ fn mismatch_at(
 ) -> (f32, f32) {
     let stride = scratch.stride;
     let ((w00, w01, w10, w11), ix, iy) = bilinear_weights(x0, y0);
-    if ix >= 0 && iy >= 0 && (ix as usize) + stride < lw && (iy as usize) + win < lh {
+    // The padding columns may run past the row end into the next row: they have zero gradient,
+    // so any finite pixel there adds nothing; only the slice must stay inside the image.
+    let fits = |ix: usize, iy: usize| (iy + win) * lw + ix + stride < image.len();
+    if ix >= 0 && iy >= 0 && (ix as usize) + win < lw && fits(ix as usize, iy as usize) {
         let (ix, iy) = (ix as usize, iy as usize);
         let (mut sx, mut sy) = ([0f32; LANES], [0f32; LANES]);
         for j in 0..win {
