@@ -935,16 +935,18 @@ fn pyr_down(
         let row = &tmp[j * w..(j + 1) * w];
         let out = &mut dst[j * w2..(j + 1) * w2];
         let at = |x: isize| row[x.clamp(0, w as isize - 1) as usize];
-        for (i, o) in out.iter_mut().enumerate() {
-            let x = 2 * i as isize;
-            let interior = x >= 2 && (x as usize) + 2 < w;
-            let sum = if interior {
-                let k = x as usize;
-                row[k - 2] + 4.0 * (row[k - 1] + row[k + 1]) + 6.0 * row[k] + row[k + 2]
-            } else {
-                at(x - 2) + 4.0 * (at(x - 1) + at(x + 1)) + 6.0 * at(x) + at(x + 2)
-            };
+        // Interior outputs (all five taps inside the row) in one branch-free loop; the few at
+        // either end with the border repeated.
+        let interior = 1.min(w2)..((w - 1) / 2).clamp(1.min(w2), w2);
+        for (i, o) in out[interior.clone()].iter_mut().enumerate() {
+            let k = 2 * (i + interior.start);
+            let sum = row[k - 2] + 4.0 * (row[k - 1] + row[k + 1]) + 6.0 * row[k] + row[k + 2];
             *o = sum / 256.0;
+        }
+        for i in (0..interior.start).chain(interior.end..w2) {
+            let x = 2 * i as isize;
+            let sum = at(x - 2) + 4.0 * (at(x - 1) + at(x + 1)) + 6.0 * at(x) + at(x + 2);
+            out[i] = sum / 256.0;
         }
     }
 }
@@ -999,5 +1001,61 @@ fn check(cancel: &CancelToken) -> Result<(), KltError> {
         Err(KltError::Cancelled)
     } else {
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{Rng, SeedableRng};
+
+    /// The 5-tap binomial reduction written out per output pixel with clamped indices.
+    fn naive_pyr_down(src: &[f32], w: usize, h: usize) -> Vec<f32> {
+        let (w2, h2) = (w.div_ceil(2), h.div_ceil(2));
+        let at = |x: isize, y: isize| {
+            src[y.clamp(0, h as isize - 1) as usize * w + x.clamp(0, w as isize - 1) as usize]
+        };
+        let taps = [1.0f32, 4.0, 6.0, 4.0, 1.0];
+        let mut out = vec![0.0; w2 * h2];
+        for j in 0..h2 {
+            for i in 0..w2 {
+                let (x, y) = (2 * i as isize, 2 * j as isize);
+                let mut sum = 0.0f64;
+                for (dy, ty) in (-2..=2).zip(taps) {
+                    for (dx, tx) in (-2..=2).zip(taps) {
+                        sum += (ty * tx) as f64 * at(x + dx, y + dy) as f64;
+                    }
+                }
+                out[j * w2 + i] = (sum / 256.0) as f32;
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn pyramid_reduction_matches_the_naive_filter_at_every_pixel() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
+        for &(w, h) in &[
+            (1usize, 1usize),
+            (2, 3),
+            (3, 2),
+            (5, 5),
+            (6, 9),
+            (33, 17),
+            (64, 64),
+        ] {
+            let src: Vec<f32> = (0..w * h).map(|_| rng.gen_range(0.0f32..255.0)).collect();
+            let (w2, h2) = (w.div_ceil(2), h.div_ceil(2));
+            let mut dst = vec![f32::NAN; w2 * h2];
+            let mut tmp = vec![0.0; w * h2];
+            pyr_down(&src, w, h, &mut dst, w2, h2, &mut tmp);
+            for (k, (&fast, &slow)) in dst.iter().zip(&naive_pyr_down(&src, w, h)).enumerate() {
+                // Only float rounding separates the separable f32 filter from the f64 sum.
+                assert!(
+                    (fast - slow).abs() < 1e-4,
+                    "{w} x {h}, pixel {k}: {fast} vs {slow}"
+                );
+            }
+        }
     }
 }
