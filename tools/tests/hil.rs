@@ -92,6 +92,22 @@ fn check_converged(report: &HilReport) {
     assert!(worst < STEADY_BOUND_PX, "steady-state worst {worst:.2} px");
     assert!(s.steady_max_px.unwrap() < STEADY_BOUND_PX);
     assert!(s.steady_mean_px.unwrap() < STEADY_MEAN_BOUND_PX);
+    // Holding figures: from the first step below the threshold, recomputed from the records.
+    let errors: Vec<f64> = report
+        .records
+        .iter()
+        .map(|r| r.pointing_error_px())
+        .collect();
+    let first = errors
+        .iter()
+        .position(|&e| e < s.converge_px)
+        .expect("below the threshold once");
+    assert_eq!(s.first_within_at, Some(first));
+    assert!(first <= k);
+    let held = &errors[first..];
+    let mean = held.iter().sum::<f64>() / held.len() as f64;
+    assert!((s.holding_mean_px.unwrap() - mean).abs() < 1e-9);
+    assert_eq!(s.holding_max_px, held.iter().copied().reduce(f64::max));
     // A step steers exactly when its report says the centre is a measurement.
     for r in &report.records {
         let valid =

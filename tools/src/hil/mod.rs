@@ -268,6 +268,12 @@ pub struct HilSummary {
     /// Pointing error over the converged steps, px.
     pub steady_mean_px: Option<f64>,
     pub steady_max_px: Option<f64>,
+    /// The first step whose pointing error is below the threshold (the initial error is gone),
+    /// and the pointing error from that step on: how well the loop holds the target when the
+    /// estimator's own error keeps it from staying below the threshold.
+    pub first_within_at: Option<usize>,
+    pub holding_mean_px: Option<f64>,
+    pub holding_max_px: Option<f64>,
     /// Estimated minus true centre over the steps with a report, px.
     pub estimate_mean_px: Option<f64>,
     pub estimate_max_px: Option<f64>,
@@ -506,6 +512,8 @@ pub fn summarise(records: &[StepRecord], converge_px: f64) -> HilSummary {
     let errors: Vec<f64> = records.iter().map(StepRecord::pointing_error_px).collect();
     let converged_at = (0..errors.len()).find(|&k| errors[k..].iter().all(|&e| e < converge_px));
     let steady = converged_at.map(|k| &errors[k..]);
+    let first_within_at = errors.iter().position(|&e| e < converge_px);
+    let holding = first_within_at.map(|k| &errors[k..]);
     let estimates: Vec<f64> = records
         .iter()
         .filter_map(StepRecord::estimate_error_px)
@@ -523,6 +531,9 @@ pub fn summarise(records: &[StepRecord], converge_px: f64) -> HilSummary {
         converge_px,
         steady_mean_px: steady.map(mean),
         steady_max_px: steady.map(max),
+        first_within_at,
+        holding_mean_px: holding.map(mean),
+        holding_max_px: holding.map(max),
         estimate_mean_px: (!estimates.is_empty()).then(|| mean(&estimates)),
         estimate_max_px: (!estimates.is_empty()).then(|| max(&estimates)),
         latency_median_ms: percentile(&latencies, 0.5),

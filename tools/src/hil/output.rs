@@ -89,6 +89,15 @@ pub fn summary_text(s: &HilSummary) -> String {
     );
     let _ = writeln!(
         out,
+        "first below {:.1} px at:   {}; from there: mean {}, max {}",
+        s.converge_px,
+        s.first_within_at
+            .map_or("never".to_string(), |k| format!("step {k}")),
+        px(s.holding_mean_px),
+        px(s.holding_max_px)
+    );
+    let _ = writeln!(
+        out,
         "estimator error:          mean {}, max {}",
         px(s.estimate_mean_px),
         px(s.estimate_max_px)
