@@ -26,13 +26,15 @@ use thiserror::Error;
 use crate::CancelToken;
 use crate::calibration::Calibration;
 use crate::config::{ClambConfig, ClambMode, ConfigError};
-use crate::correlate::CorrelationEngine;
+use crate::correlate::{CorrelationEngine, SearchWindow};
 use crate::distortion::BrownConrady;
 use crate::geometry::Vec3;
 use crate::image::GrayImage;
 use crate::limb::{LimbFitter, LimbSearch, LimbShape};
 use crate::peak::best_radius;
-use crate::preprocess::{bad_pixel_replacements, bin_into, calibrate_bin_into, open3x3};
+use crate::preprocess::{
+    OPENING_SCRATCH_ROWS, bad_pixel_replacements, bin_into, calibrate_bin_into, open3x3,
+};
 use crate::template::SphereTemplate;
 
 /// Validity flag bits of [`ClambReport::flags`] (TM 220,1). Bits in [`flags::INVALIDATING`] make
@@ -177,8 +179,8 @@ pub struct Clamb {
     work_height: usize,
     /// The preprocessed image at the working resolution.
     work: Vec<f32>,
-    row_a: Vec<f32>,
-    row_b: Vec<f32>,
+    /// Scratch rows of the streaming opening.
+    opening_scratch: Vec<f32>,
     /// Improved mode: the binned scan image (`scan_fft_size^2`); empty in paper mode.
     scan: Vec<f32>,
     engine: CorrelationEngine,
@@ -225,14 +227,18 @@ impl Clamb {
             });
         }
         for (what, matrix) in [("bias", &calibration.bias), ("gain", &calibration.gain)] {
-            if let Some(m) = matrix
-                && m.len() != width * height
-            {
+            let Some(m) = matrix else { continue };
+            if m.len() != width * height {
                 return Err(ConfigError::CalibrationSize {
                     what,
                     expected: width * height,
                     actual: m.len(),
                 });
+            }
+            // Finite calibration keeps the working image free of NaN, which the opening's
+            // plain-comparison min and max rely on.
+            if let Some(index) = m.iter().position(|v| !v.is_finite()) {
+                return Err(ConfigError::CalibrationNotFinite { what, index });
             }
         }
         let mut bad_indices = Vec::with_capacity(calibration.bad_pixels.len());
@@ -279,8 +285,7 @@ impl Clamb {
             work_width,
             work_height,
             work: vec![0.0; work_width * work_height],
-            row_a: vec![0.0; work_width],
-            row_b: vec![0.0; work_width],
+            opening_scratch: vec![0.0; OPENING_SCRATCH_ROWS * work_width],
             scan,
             engine,
             radii: vec![0.0; count],
@@ -411,6 +416,13 @@ impl Clamb {
             }
             self.radii[i] = r;
         }
+        let window = match self.config.mode {
+            ClambMode::Paper => SearchWindow::whole(scan_width, scan_height),
+            ClambMode::Improved => {
+                let r_max = self.radii.iter().fold(0.0f64, |m, &r| m.max(r));
+                search_window(&lit.bounds, scan_binning, r_max)
+            }
+        };
         for i in 0..count {
             if cancel.is_cancelled() {
                 return Err(ClambError::Cancelled);
@@ -422,7 +434,7 @@ impl Clamb {
             };
             self.scores[i] = self
                 .engine
-                .correlate(image, &template)
+                .correlate(image, &template, window)
                 .map_or(0.0, |p| p.score);
         }
         let (r_best_scan, fallback) = best_radius(&self.radii, &self.scores);
@@ -439,7 +451,7 @@ impl Clamb {
         };
         let peak = self
             .engine
-            .correlate(image, &template)
+            .correlate(image, &template, window)
             .ok_or(ClambError::BodyNotFound)?;
 
         // Scan pixels -> working pixels.
@@ -579,8 +591,7 @@ impl Clamb {
                 &mut self.work,
                 self.work_width,
                 self.work_height,
-                &mut self.row_a,
-                &mut self.row_b,
+                &mut self.opening_scratch,
             );
         }
     }
@@ -697,6 +708,23 @@ impl Clamb {
             bx: bx / bw.max(1e-30),
             by: by / bw.max(1e-30),
         }
+    }
+}
+
+/// The scan placements where a sphere centre can lie: the bright pixels' bounding box (working
+/// pixels, `[x min, x max, y min, y max]`) in scan pixels, widened by the slack of
+/// [`flags::CENTRE_OFF_LIT`] for the largest scanned radius plus a pixel for the sub-pixel
+/// peak. Outside it a centre would be flagged invalid anyway, so the scan spends nothing there.
+fn search_window(bounds: &[usize; 4], scan_binning: usize, max_radius_scan: f64) -> SearchWindow {
+    let sb = scan_binning as f64;
+    let slack = 0.5 * max_radius_scan + 3.0;
+    let low = |v: usize| ((v as f64 + 0.5) / sb - 0.5 - slack).floor().max(0.0) as usize;
+    let high = |v: usize| ((v as f64 + 0.5) / sb - 0.5 + slack).ceil().max(0.0) as usize + 1;
+    SearchWindow {
+        x0: low(bounds[0]),
+        x1: high(bounds[1]),
+        y0: low(bounds[2]),
+        y1: high(bounds[3]),
     }
 }
 

@@ -217,6 +217,8 @@ pub enum ConfigError {
         expected: usize,
         actual: usize,
     },
+    #[error("calibration {what} value {index} is not finite")]
+    CalibrationNotFinite { what: &'static str, index: usize },
     #[error("bad pixel ({x}, {y}) is outside the {width} x {height} image")]
     BadPixelOutside {
         x: usize,

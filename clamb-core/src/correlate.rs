@@ -43,6 +43,37 @@ pub struct CorrelationPeak {
     pub score: f64,
 }
 
+/// The placements a correlation scores: columns `x0..x1` and rows `y0..y1` of the loaded image.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct SearchWindow {
+    pub x0: usize,
+    pub x1: usize,
+    pub y0: usize,
+    pub y1: usize,
+}
+
+impl SearchWindow {
+    /// Every placement of a `width x height` image.
+    pub fn whole(width: usize, height: usize) -> Self {
+        Self {
+            x0: 0,
+            x1: width,
+            y0: 0,
+            y1: height,
+        }
+    }
+
+    /// This window clipped to a `width x height` image.
+    fn clipped(self, width: usize, height: usize) -> Self {
+        Self {
+            x0: self.x0.min(width),
+            x1: self.x1.min(width),
+            y0: self.y0.min(height),
+            y1: self.y1.min(height),
+        }
+    }
+}
+
 /// Plans, spectra and scratch for correlating templates with one `w x h` image in an `n x n` frame.
 pub struct CorrelationEngine {
     n: usize,
@@ -59,7 +90,10 @@ pub struct CorrelationEngine {
     real_scratch: Vec<Complex32>,
     column_scratch: Vec<Complex32>,
     column_energy: Vec<f64>,
+    /// Prefix sums of `column_energy`, padded for [`window_prefix`].
     prefix: Vec<f64>,
+    /// Per placement of a row: `scale / (|T| sqrt(E))`, or 0 at the energy floor.
+    inverse_norm: Vec<f32>,
     score: Vec<f32>,
     width: usize,
     height: usize,
@@ -107,7 +141,8 @@ impl CorrelationEngine {
             real_scratch: vec![zero; real_scratch_len],
             column_scratch: vec![zero; column_scratch_len],
             column_energy: vec![0.0; n],
-            prefix: vec![0.0; n + 1],
+            prefix: vec![0.0; 2 * n + 1],
+            inverse_norm: vec![0.0; n],
             score: vec![0.0; max_width * max_height],
             r2c,
             c2r,
@@ -168,11 +203,22 @@ impl CorrelationEngine {
     }
 
     /// Correlates `template` with the loaded image (`img` must be the same buffer given to
-    /// [`load_image`](Self::load_image)) and returns the sub-pixel peak of the normalised score.
-    /// Returns `None` when no placement has a positive score.
+    /// [`load_image`](Self::load_image)) and returns the sub-pixel peak of the normalised score
+    /// over the placements of `window` (clipped to the image; the inverse transform and the
+    /// normalisation run only there). Returns `None` when no placement has a positive score.
     /// Panics if the template does not fit (see [`fits`](Self::fits)): a caller contract.
-    pub fn correlate(&mut self, img: &[f32], template: &SphereTemplate) -> Option<CorrelationPeak> {
+    pub fn correlate(
+        &mut self,
+        img: &[f32],
+        template: &SphereTemplate,
+        window: SearchWindow,
+    ) -> Option<CorrelationPeak> {
         let (n, w, h) = (self.n, self.width, self.height);
+        let SearchWindow { x0, x1, y0, y1 } = window.clipped(w, h);
+        if x0 >= x1 || y0 >= y1 {
+            return None;
+        }
+        let window_width = x1 - x0;
         let reach = template.reach();
         assert!(
             self.fits(w, h, reach),
@@ -229,12 +275,13 @@ impl CorrelationEngine {
         let scale = 1.0 / (n as f64 * n as f64);
         let template_norm = template_energy.sqrt();
         let energy_floor = (ENERGY_FLOOR_FRACTION * self.image_energy).max(f64::MIN_POSITIVE);
+        // Sliding column energies of the rows `y - reach ..= y + reach`, started at row y0.
         self.column_energy[..w].fill(0.0);
-        for y in 0..(reach + 1).min(h) {
-            add_row_energy(&mut self.column_energy, &img[y * w..(y + 1) * w], 1.0);
+        for r in y0.saturating_sub(reach)..(y0 + reach + 1).min(h) {
+            add_row_energy(&mut self.column_energy, &img[r * w..(r + 1) * w], 1.0);
         }
-        for y in 0..h {
-            if y > 0 {
+        for y in y0..y1 {
+            if y > y0 {
                 if y + reach < h {
                     let r = y + reach;
                     add_row_energy(&mut self.column_energy, &img[r * w..(r + 1) * w], 1.0);
@@ -244,10 +291,14 @@ impl CorrelationEngine {
                     add_row_energy(&mut self.column_energy, &img[r * w..(r + 1) * w], -1.0);
                 }
             }
-            self.prefix[0] = 0.0;
-            for x in 0..w {
-                self.prefix[x + 1] = self.prefix[x] + self.column_energy[x];
-            }
+            window_prefix(&self.column_energy[..w], reach, &mut self.prefix);
+            inverse_norms(
+                &self.prefix[x0..x1 + 2 * reach + 1],
+                reach,
+                scale / template_norm,
+                energy_floor,
+                &mut self.inverse_norm[..window_width],
+            );
             for k in 0..=n / 2 {
                 self.row_spectrum[k] = self.work[k * n + y];
             }
@@ -259,27 +310,25 @@ impl CorrelationEngine {
                 &mut self.row_real,
                 &mut self.real_scratch,
             );
-            let out = &mut self.score[y * w..(y + 1) * w];
-            for (x, o) in out.iter_mut().enumerate() {
-                let energy =
-                    self.prefix[(x + reach + 1).min(w)] - self.prefix[x.saturating_sub(reach)];
-                let c = self.row_real[x] as f64 * scale;
-                *o = if energy > energy_floor && c > 0.0 {
-                    (c / (template_norm * energy.sqrt())) as f32
-                } else {
-                    0.0
-                };
+            let out = &mut self.score[(y - y0) * window_width..(y - y0 + 1) * window_width];
+            for ((o, &c), &inverse) in out
+                .iter_mut()
+                .zip(&self.row_real[x0..x1])
+                .zip(&self.inverse_norm)
+            {
+                *o = (c * inverse).max(0.0);
             }
         }
-        let scores = &self.score[..w * h];
-        let (ix, iy, best) = argmax(scores, w)?;
+        let window_height = y1 - y0;
+        let scores = &self.score[..window_width * window_height];
+        let (ix, iy, best) = argmax(scores, window_width)?;
         if best <= 0.0 {
             return None;
         }
-        let (x, y) = subpixel_peak(scores, w, h, ix, iy);
+        let (x, y) = subpixel_peak(scores, window_width, window_height, ix, iy);
         Some(CorrelationPeak {
-            x,
-            y,
+            x: x + x0 as f64,
+            y: y + y0 as f64,
             score: best as f64,
         })
     }
@@ -304,6 +353,41 @@ fn scatter_column(spectrum: &mut [Complex32], n: usize, y: usize, row: &[Complex
 fn zero_column(spectrum: &mut [Complex32], n: usize, y: usize) {
     for k in 0..=n / 2 {
         spectrum[k * n + y] = Complex32::new(0.0, 0.0);
+    }
+}
+
+/// Prefix sums of `column_energy` (`w` values) laid out so that the energy of the window
+/// `x - reach ..= x + reach`, clipped to the row, is `prefix[x + 2 reach + 1] - prefix[x]` for
+/// every x: `prefix[k]` is the sum of the first `clamp(k - reach, 0, w)` values. One subtraction
+/// per placement, without clipping branches, so the normalisation vectorises.
+fn window_prefix(column_energy: &[f64], reach: usize, prefix: &mut [f64]) {
+    let w = column_energy.len();
+    let (left, rest) = prefix[..w + 2 * reach + 1].split_at_mut(reach + 1);
+    left.fill(0.0);
+    let mut sum = 0.0;
+    for (p, &e) in rest[..w].iter_mut().zip(column_energy) {
+        sum += e;
+        *p = sum;
+    }
+    rest[w..].fill(sum);
+}
+
+/// `out[x] = scale / sqrt(E(x))` (scale already divided by the template norm) from the window
+/// energies of [`window_prefix`] (`prefix` starting at the first placement wanted), 0 where the
+/// energy is at or below the floor.
+fn inverse_norms(prefix: &[f64], reach: usize, scale: f64, energy_floor: f64, out: &mut [f32]) {
+    let w = out.len();
+    for ((o, &hi), &lo) in out
+        .iter_mut()
+        .zip(&prefix[2 * reach + 1..])
+        .zip(&prefix[..w])
+    {
+        let energy = hi - lo;
+        *o = if energy > energy_floor {
+            (scale / energy.sqrt()) as f32
+        } else {
+            0.0
+        };
     }
 }
 
@@ -353,7 +437,9 @@ mod tests {
         engine.load_image(&img, w, h);
         let t = SphereTemplate::new(7.5, sun);
         assert!(engine.fits(w, h, t.reach()));
-        let peak = engine.correlate(&img, &t).unwrap();
+        let peak = engine
+            .correlate(&img, &t, SearchWindow::whole(w, h))
+            .unwrap();
         assert!(
             (peak.x - 17.0).abs() < 0.5 && (peak.y - 20.0).abs() < 0.5,
             "{peak:?}"
@@ -368,5 +454,43 @@ mod tests {
             );
         }
         assert!((peak.score - direct_score(&img, w, h, &t, ix as i64, iy as i64)).abs() < 1e-4);
+
+        // A window around the peak finds the same peak; one that excludes it finds a lower one.
+        let around = SearchWindow {
+            x0: 10,
+            x1: 25,
+            y0: 12,
+            y1: 30,
+        };
+        let windowed = engine.correlate(&img, &t, around).unwrap();
+        assert!(
+            (windowed.x - peak.x).abs() < 1e-9
+                && (windowed.y - peak.y).abs() < 1e-9
+                && (windowed.score - peak.score).abs() < 1e-6,
+            "{windowed:?} {peak:?}"
+        );
+        let (sx, sy) = (3usize, 30usize);
+        let aside = SearchWindow {
+            x0: sx,
+            x1: sx + 8,
+            y0: sy,
+            y1: 99, // clipped to the image
+        };
+        let elsewhere = engine.correlate(&img, &t, aside).unwrap();
+        assert!(elsewhere.score < peak.score);
+        assert!(elsewhere.x >= sx as f64 && elsewhere.x <= (sx + 7) as f64);
+        assert!(elsewhere.y >= sy as f64 && elsewhere.y <= (h - 1) as f64);
+        let (ex, ey) = (elsewhere.x.round() as i64, elsewhere.y.round() as i64);
+        assert!(
+            (elsewhere.score - direct_score(&img, w, h, &t, ex, ey)).abs() < 1e-4,
+            "{elsewhere:?}"
+        );
+        let empty = SearchWindow {
+            x0: 5,
+            x1: 5,
+            y0: 0,
+            y1: h,
+        };
+        assert_eq!(engine.correlate(&img, &t, empty), None);
     }
 }

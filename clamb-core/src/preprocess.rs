@@ -104,75 +104,111 @@ pub fn calibrate_bin_into(
     }
 }
 
-/// One pass of a 3-tap running min or max, `pick` being `f32::min` or `f32::max` (which skip a
-/// NaN operand, so the result is the rank over the non-NaN values whatever the order).
+/// Rows of scratch [`open3x3`] needs, each `width` long.
+pub const OPENING_SCRATCH_ROWS: usize = 7;
+
+/// The smaller of two values by a plain comparison: one `minps` lane, where `f32::min`'s NaN
+/// handling costs three more instructions. The opening's input holds no NaN (the calibration
+/// is checked finite when CLAMB is planned).
 #[inline(always)]
-fn pick3(pick: impl Fn(f32, f32) -> f32 + Copy, a: &[f32], b: &[f32], c: &[f32], out: &mut [f32]) {
-    for (((o, &a), &b), &c) in out.iter_mut().zip(a).zip(b).zip(c) {
+fn lesser(a: f32, b: f32) -> f32 {
+    if a < b { a } else { b }
+}
+
+/// The larger of two values by a plain comparison (see [`lesser`]).
+#[inline(always)]
+fn greater(a: f32, b: f32) -> f32 {
+    if a > b { a } else { b }
+}
+
+/// 3-tap min or max along a row, the window clipped at both ends; `pick` is [`lesser`] or
+/// [`greater`]. Branch-free over the interior, so it vectorises.
+#[inline(always)]
+fn pick_along_row(pick: impl Fn(f32, f32) -> f32 + Copy, src: &[f32], out: &mut [f32]) {
+    let w = src.len();
+    if w == 1 {
+        out[0] = src[0];
+        return;
+    }
+    for (((o, &a), &b), &c) in out[1..w - 1]
+        .iter_mut()
+        .zip(&src[..w - 2])
+        .zip(&src[1..w - 1])
+        .zip(&src[2..])
+    {
         *o = pick(pick(b, a), c);
+    }
+    out[0] = pick(src[0], src[1]);
+    out[w - 1] = pick(src[w - 1], src[w - 2]);
+}
+
+/// `out = pick` over one to three rows, element by element.
+#[inline(always)]
+fn pick_across_rows(pick: impl Fn(f32, f32) -> f32 + Copy, rows: &[&[f32]], out: &mut [f32]) {
+    match *rows {
+        [a] => out.copy_from_slice(a),
+        [a, b] => {
+            for ((o, &a), &b) in out.iter_mut().zip(a).zip(b) {
+                *o = pick(a, b);
+            }
+        }
+        [a, b, c] => {
+            for (((o, &a), &b), &c) in out.iter_mut().zip(a).zip(b).zip(c) {
+                *o = pick(pick(b, a), c);
+            }
+        }
+        _ => unreachable!("a clipped 3-row window has one to three rows"),
     }
 }
 
-/// 3 x 3 min or max filter in place, separable (a 3-tap pass along the rows, then one along the
-/// columns); the window is clipped at the image border. Branch-free inner loops over whole rows,
-/// so they vectorise. `row_a` and `row_b` are scratch rows of at least `width` values.
-fn rank3x3(
-    img: &mut [f32],
-    width: usize,
-    height: usize,
-    pick: impl Fn(f32, f32) -> f32 + Copy,
-    row_a: &mut [f32],
-    row_b: &mut [f32],
-) {
+/// The rows `y - 1 ..= y + 1` of a 3-row ring (row `r` in slot `r % 3`), clipped to `0..height`,
+/// and how many there are.
+fn ring_window(ring: &[f32], width: usize, height: usize, y: usize) -> ([&[f32]; 3], usize) {
+    let row = |r: usize| &ring[(r % 3) * width..(r % 3 + 1) * width];
+    let first = y.saturating_sub(1);
+    let last = (y + 1).min(height - 1);
+    let mut rows = [row(first); 3];
+    for (slot, r) in rows.iter_mut().zip(first..=last) {
+        *slot = row(r);
+    }
+    (rows, last - first + 1)
+}
+
+/// 3 x 3 grey opening (erosion, then dilation, each window clipped at the image border) in
+/// place (`img` must hold no NaN), in one streaming pass: each input row is read once, its separable erosion and then
+/// dilation go through 3-row rings in `scratch` (at least [`OPENING_SCRATCH_ROWS`] `* width`
+/// values), and opened row `y` is written back once input row `y + 2` has been read. The frame
+/// crosses the memory hierarchy twice instead of eight times (four separable passes in place).
+/// Panics if `scratch` is too short (a caller contract).
+pub fn open3x3(img: &mut [f32], width: usize, height: usize, scratch: &mut [f32]) {
     let w = width;
     if w == 0 || height == 0 {
         return;
     }
-    // Horizontal pass: interior pixels from three shifted views, the two end pixels clipped.
-    if w > 1 {
-        for row in img.chunks_exact_mut(w) {
-            let src = &mut row_a[..w];
-            src.copy_from_slice(row);
-            let src = &*src;
-            pick3(
-                pick,
-                &src[..w - 2],
-                &src[1..w - 1],
-                &src[2..],
-                &mut row[1..w - 1],
+    let (along_min, rest) = scratch[..OPENING_SCRATCH_ROWS * w].split_at_mut(3 * w);
+    let (along_max, eroded) = rest.split_at_mut(3 * w);
+    for y in 0..height + 2 {
+        if y < height {
+            let slot = (y % 3) * w;
+            pick_along_row(
+                lesser,
+                &img[y * w..(y + 1) * w],
+                &mut along_min[slot..slot + w],
             );
-            row[0] = pick(src[0], src[1]);
-            row[w - 1] = pick(src[w - 1], src[w - 2]);
+        }
+        // Eroded row y - 1 is complete once row y (or the bottom border) is in.
+        if let Some(e) = y.checked_sub(1).filter(|&e| e < height) {
+            let (rows, n) = ring_window(along_min, w, height, e);
+            pick_across_rows(lesser, &rows[..n], eroded);
+            let slot = (e % 3) * w;
+            pick_along_row(greater, eroded, &mut along_max[slot..slot + w]);
+        }
+        // Opened row y - 2 likewise; its input row was consumed two steps ago.
+        if let Some(o) = y.checked_sub(2).filter(|&o| o < height) {
+            let (rows, n) = ring_window(along_max, w, height, o);
+            pick_across_rows(greater, &rows[..n], &mut img[o * w..(o + 1) * w]);
         }
     }
-    // Vertical pass: `prev` keeps the original previous row, `cur` the original current row.
-    let (mut prev, mut cur) = (&mut row_a[..w], &mut row_b[..w]);
-    for y in 0..height {
-        let (head, tail) = img.split_at_mut((y + 1) * w);
-        let out = &mut head[y * w..];
-        cur.copy_from_slice(out);
-        match (y > 0, y + 1 < height) {
-            (true, true) => pick3(pick, prev, cur, &tail[..w], out),
-            (true, false) => {
-                for ((o, &c), &p) in out.iter_mut().zip(cur.iter()).zip(prev.iter()) {
-                    *o = pick(c, p);
-                }
-            }
-            (false, true) => {
-                for ((o, &c), &n) in out.iter_mut().zip(cur.iter()).zip(&tail[..w]) {
-                    *o = pick(c, n);
-                }
-            }
-            (false, false) => {}
-        }
-        std::mem::swap(&mut prev, &mut cur);
-    }
-}
-
-/// 3 x 3 grey opening (erosion, then dilation) in place.
-pub fn open3x3(img: &mut [f32], width: usize, height: usize, row_a: &mut [f32], row_b: &mut [f32]) {
-    rank3x3(img, width, height, f32::min, row_a, row_b);
-    rank3x3(img, width, height, f32::max, row_a, row_b);
 }
 
 /// Block mean over `factor x factor` pixels of `src` (`width x height`) into `dst`; trailing rows
@@ -275,8 +311,8 @@ mod tests {
         }
         img[2 * w + 6] = 250.0; // an isolated hot pixel
         let before = img.clone();
-        let (mut a, mut b) = (vec![0.0; w], vec![0.0; w]);
-        open3x3(&mut img, w, h, &mut a, &mut b);
+        let mut scratch = vec![0.0; OPENING_SCRATCH_ROWS * w];
+        open3x3(&mut img, w, h, &mut scratch);
         assert_eq!(img[2 * w + 6], 0.0);
         for y in 0..h {
             for x in 0..5 {
@@ -285,7 +321,7 @@ mod tests {
         }
     }
 
-    /// Naive 3 x 3 rank filter over the clipped window, the reference for the separable one.
+    /// Naive 3 x 3 rank filter over the clipped window, the reference for the streaming one.
     fn naive_rank(img: &[f32], w: usize, h: usize, pick: fn(f32, f32) -> f32) -> Vec<f32> {
         let mut out = vec![0.0; w * h];
         for y in 0..h {
@@ -303,7 +339,7 @@ mod tests {
     }
 
     #[test]
-    fn separable_opening_equals_the_naive_window_on_random_images() {
+    fn streaming_opening_equals_the_naive_window_on_random_images() {
         use rand::{Rng, SeedableRng};
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
         for &(w, h) in &[
@@ -328,8 +364,8 @@ mod tests {
                     .collect();
                 let expected = naive_rank(&naive_rank(&img, w, h, f32::min), w, h, f32::max);
                 let mut fast = img.clone();
-                let (mut a, mut b) = (vec![0.0; w], vec![0.0; w]);
-                open3x3(&mut fast, w, h, &mut a, &mut b);
+                let mut scratch = vec![f32::NAN; OPENING_SCRATCH_ROWS * w];
+                open3x3(&mut fast, w, h, &mut scratch);
                 assert_eq!(fast, expected, "{w} x {h}, integer {integer}");
             }
         }

@@ -208,6 +208,19 @@ fn planning_errors_are_precise() {
             actual: 10
         })
     ));
+    let mut bias = vec![0.0; 64 * 64];
+    bias[130] = f32::NAN;
+    let cal = Calibration {
+        bias: Some(bias),
+        ..Calibration::identity()
+    };
+    assert!(matches!(
+        Clamb::with_calibration(&config(), 64, 64, cal),
+        Err(ConfigError::CalibrationNotFinite {
+            what: "bias",
+            index: 130
+        })
+    ));
     let cal = Calibration {
         bad_pixels: vec![(64, 3)],
         ..Calibration::identity()
