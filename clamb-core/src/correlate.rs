@@ -236,7 +236,6 @@ impl CorrelationEngine {
                 y as i64 - n as i64
             };
             if !lit.contains(&qy) {
-                zero_column(&mut self.work, n, y);
                 continue;
             }
             template_energy += template.fill_row(qy, &mut self.template_row);
@@ -252,6 +251,14 @@ impl CorrelationEngine {
                 &mut self.real_scratch,
             );
             scatter_column(&mut self.work, n, y, &self.row_spectrum);
+        }
+        // The lit rows are `-h ..= h` with `h <= reach < n / 2` (the template fits), so the dark
+        // ones are one contiguous run of each transposed column: one fill per column instead of
+        // a strided one per row.
+        let h_lit = *lit.end() as usize;
+        let dark_rows = h_lit + 1..n - h_lit;
+        for column in self.work.chunks_exact_mut(n) {
+            column[dark_rows.clone()].fill(Complex32::new(0.0, 0.0));
         }
         if template_energy <= 0.0 {
             return None;
