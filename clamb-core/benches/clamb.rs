@@ -1,13 +1,15 @@
 //! CLAMB per-frame time on 1020 x 1020 frames (a Lambert sphere of radius 250 px at 80 deg phase,
 //! with noise): improved chain at full resolution and in the flight configuration, and the
-//! paper's chain. Run: `cargo bench -p clamb-core --bench clamb -- --warm-up-time 1 --measurement-time 3`.
+//! paper's chain; with the sphere's own body model (circle limb fit) and with Didymos' (ellipse
+//! limb fit). Run: `cargo bench -p clamb-core --bench clamb -- --warm-up-time 1 --measurement-time 3`.
 
 #[path = "../tests/render/mod.rs"]
 mod render;
 
 use clamb_core::config::BodyConfig;
-use clamb_core::{CancelToken, Clamb, ClambConfig, ClambMode};
-use criterion::{Criterion, criterion_group, criterion_main};
+use clamb_core::{CancelToken, Clamb, ClambConfig, ClambMode, GrayImage, Vec3};
+use criterion::measurement::WallTime;
+use criterion::{BenchmarkGroup, Criterion, criterion_group, criterion_main};
 use render::{ImageSphere, Noise, render_ortho, sun_from};
 
 fn bench(c: &mut Criterion) {
@@ -59,14 +61,34 @@ fn bench(c: &mut Criterion) {
     group.sample_size(10);
     for (name, mut config) in configs {
         config.didymos = BodyConfig::sphere(765.0);
-        let mut clamb = Clamb::new(&config, 1020, 1020).unwrap();
-        group.bench_function(name, |b| {
-            b.iter(|| clamb.process(&image, Some(sun), &cancel).unwrap())
-        });
+        bench_one(&mut group, name, &config, &image, sun, &cancel);
     }
+    // Didymos' own body: the limb fit is the bounded-ratio ellipse, not the circle.
+    bench_one(
+        &mut group,
+        "improved_full_res_ellipse_limb_1020",
+        &ClambConfig::default(),
+        &image,
+        sun,
+        &cancel,
+    );
     group.finish();
     c.bench_function("clamb_new_improved_1020", |b| {
         b.iter(|| Clamb::new(&ClambConfig::default(), 1020, 1020).unwrap())
+    });
+}
+
+fn bench_one(
+    group: &mut BenchmarkGroup<'_, WallTime>,
+    name: &str,
+    config: &ClambConfig,
+    image: &GrayImage,
+    sun: Vec3,
+    cancel: &CancelToken,
+) {
+    let mut clamb = Clamb::new(config, 1020, 1020).unwrap();
+    group.bench_function(name, |b| {
+        b.iter(|| clamb.process(image, Some(sun), cancel).unwrap())
     });
 }
 

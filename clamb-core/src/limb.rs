@@ -144,18 +144,76 @@ impl Ellipse {
         [self.x, self.y, self.a, self.q, self.theta]
     }
 
+    /// The rotation and axes of this ellipse, computed once for many distance evaluations.
+    fn frame(&self) -> EllipseFrame {
+        let (sin, cos) = self.theta.sin_cos();
+        EllipseFrame {
+            x: self.x,
+            y: self.y,
+            sin,
+            cos,
+            a: self.a,
+            q: self.q,
+            b: self.q * self.a,
+        }
+    }
+}
+
+/// An [`Ellipse`] prepared for distance evaluations (see [`Ellipse::frame`]).
+struct EllipseFrame {
+    x: f64,
+    y: f64,
+    sin: f64,
+    cos: f64,
+    a: f64,
+    q: f64,
+    /// The semi-minor axis `q a`.
+    b: f64,
+}
+
+impl EllipseFrame {
     /// Sampson (first-order geometric) distance of `(px, py)` to the ellipse, in the same units.
     fn distance(&self, px: f64, py: f64) -> f64 {
-        let (sin, cos) = self.theta.sin_cos();
         let (dx, dy) = (px - self.x, py - self.y);
-        let u = (cos * dx + sin * dy) / self.a;
-        let v = (-sin * dx + cos * dy) / (self.q * self.a);
+        let u = (self.cos * dx + self.sin * dy) / self.a;
+        let v = (-self.sin * dx + self.cos * dy) / self.b;
         let f = u * u + v * v - 1.0;
         // |grad F| in image coordinates: the (u, v) gradient scaled back by the axes.
         let gu = 2.0 * u / self.a;
-        let gv = 2.0 * v / (self.q * self.a);
-        let g = gu.hypot(gv);
+        let gv = 2.0 * v / self.b;
+        let g = (gu * gu + gv * gv).sqrt();
         if g > 0.0 { f / g } else { f64::INFINITY }
+    }
+
+    /// [`distance`](Self::distance) and its derivatives by the parameters `(x, y, a, q, theta)`
+    /// of [`Ellipse::params`], analytically (the quotient rule on `d = F / |grad F|`).
+    fn distance_and_gradient(&self, px: f64, py: f64) -> (f64, [f64; 5]) {
+        let (a, b, q) = (self.a, self.b, self.q);
+        let (dx, dy) = (px - self.x, py - self.y);
+        let u = (self.cos * dx + self.sin * dy) / a;
+        let v = (-self.sin * dx + self.cos * dy) / b;
+        let f = u * u + v * v - 1.0;
+        let (gu, gv) = (2.0 * u / a, 2.0 * v / b);
+        let g2 = gu * gu + gv * gv;
+        let g = g2.sqrt();
+        if g <= 0.0 {
+            return (f64::INFINITY, [0.0; 5]);
+        }
+        // d(u, v) / d(x, y, a, q, theta); b = q a.
+        let du = [-self.cos / a, -self.sin / a, -u / a, 0.0, v * q];
+        let dv = [self.sin / b, -self.cos / b, -v / a, -v / q, -u / q];
+        // Explicit dependence of g^2 = 4 u^2 / a^2 + 4 v^2 / b^2 on the axes.
+        let da = [0.0, 0.0, 1.0, 0.0, 0.0];
+        let db = [0.0, 0.0, q, a, 0.0];
+        let mut gradient = [0.0; 5];
+        for k in 0..5 {
+            let df = 2.0 * (u * du[k] + v * dv[k]);
+            let dg2 = 8.0 * (u * du[k] / (a * a) + v * dv[k] / (b * b))
+                - 8.0 * (u * u * da[k] / (a * a * a) + v * v * db[k] / (b * b * b));
+            let dg = dg2 / (2.0 * g);
+            gradient[k] = (df * g - f * dg) / g2;
+        }
+        (f / g, gradient)
     }
 }
 
@@ -418,6 +476,7 @@ impl LimbFitter {
 
     /// Sum of squared distances of the active points (normalised coordinates) to `e`.
     fn ellipse_cost(&self, s: &LimbSearch, e: &Ellipse) -> f64 {
+        let e = e.frame();
         self.points
             .iter()
             .zip(&self.active)
@@ -429,7 +488,7 @@ impl LimbFitter {
             .sum()
     }
 
-    /// Levenberg-Marquardt with a forward-difference Jacobian; returns the final cost and fit.
+    /// Levenberg-Marquardt with the analytic Jacobian; returns the final cost and fit.
     #[allow(clippy::needless_range_loop)]
     fn levenberg_marquardt(
         &self,
@@ -437,7 +496,6 @@ impl LimbFitter {
         start: Ellipse,
         min_ratio: f64,
     ) -> Option<(f64, Ellipse)> {
-        const STEP: f64 = 1e-6;
         let clamp = |mut p: [f64; 5]| {
             p[2] = p[2].max(1e-3);
             p[3] = p[3].clamp(min_ratio, 1.0);
@@ -448,16 +506,11 @@ impl LimbFitter {
         let mut lambda = 1e-3;
         for _ in 0..60 {
             let p = e.params();
+            let frame = e.frame();
             let mut m = [[0.0; 6]; 5];
             for (&(px, py), _) in self.points.iter().zip(&self.active).filter(|(_, a)| **a) {
                 let (u, v) = ((px - s.x) / s.radius, (py - s.y) / s.radius);
-                let d = e.distance(u, v);
-                let mut jac = [0.0; 5];
-                for k in 0..5 {
-                    let mut pk = p;
-                    pk[k] += STEP;
-                    jac[k] = (Ellipse::from_params(pk).distance(u, v) - d) / STEP;
-                }
+                let (d, jac) = frame.distance_and_gradient(u, v);
                 for i in 0..5 {
                     for j in 0..5 {
                         m[i][j] += jac[i] * jac[j];
@@ -525,7 +578,7 @@ impl Fitted {
     fn distance(&self, px: f64, py: f64) -> f64 {
         match self {
             Fitted::Circle { x, y, r } => (px - x).hypot(py - y) - r,
-            Fitted::Ellipse(e) => e.distance(px, py),
+            Fitted::Ellipse(e) => e.frame().distance(px, py),
         }
     }
 
@@ -621,6 +674,36 @@ mod tests {
             (fit.semi_major - 60.0).abs() < 0.2 && (fit.semi_minor - 45.0).abs() < 0.2,
             "{fit:?}"
         );
+    }
+
+    #[test]
+    fn analytic_jacobian_matches_central_differences() {
+        let e = Ellipse {
+            x: 0.1,
+            y: -0.2,
+            a: 1.1,
+            q: 0.8,
+            theta: 0.7,
+        };
+        let p = e.params();
+        for (px, py) in [(1.3, 0.2), (-0.4, 0.9), (0.2, -1.2), (0.9, 0.95)] {
+            let (d, gradient) = e.frame().distance_and_gradient(px, py);
+            assert!((d - e.frame().distance(px, py)).abs() < 1e-15);
+            for k in 0..5 {
+                let h = 1e-6;
+                let (mut plus, mut minus) = (p, p);
+                plus[k] += h;
+                minus[k] -= h;
+                let numeric = (Ellipse::from_params(plus).frame().distance(px, py)
+                    - Ellipse::from_params(minus).frame().distance(px, py))
+                    / (2.0 * h);
+                assert!(
+                    (gradient[k] - numeric).abs() < 1e-7 * numeric.abs().max(1.0),
+                    "point ({px}, {py}) parameter {k}: {} vs {numeric}",
+                    gradient[k]
+                );
+            }
+        }
     }
 
     #[test]
