@@ -8,6 +8,7 @@ use clamb_core::Vec3;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, Normal, UnitSphere};
+use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use super::SceneError;
@@ -158,32 +159,57 @@ impl ShapeConfig {
         let features = draw_features(self, &mut rng);
         let [a, b, c] = self.extents_m.map(|e| e / 2.0);
         let ridge_width = self.ridge_width_deg.to_radians();
-        let radius_at = |theta: f64, phi: f64, s: f64| {
+        let radius_at = |theta: f64, phi: f64, s: f64, near: &[&Feature]| {
             let u = direction(theta, phi);
             let ellipsoid =
                 1.0 / ((u.x / a).powi(2) + (u.y / b).powi(2) + (u.z / c).powi(2)).sqrt();
             let latitude = std::f64::consts::FRAC_PI_2 - theta;
             let ridge = 1.0 + self.ridge_height * (-(latitude / ridge_width).powi(2)).exp();
             let base = ellipsoid * ridge * (s - grs.beta2 / 2.0).exp();
-            base + features.relief(u)
+            base + features.relief(near, u)
         };
+        let longitudes = Longitudes::new(grs.max_degree, cols);
         let mut grid = vec![0.0; rows * cols];
-        for i in 0..rows {
+        // Rows are independent: each one sums in the same order whatever thread computes it.
+        grid.par_chunks_mut(cols).enumerate().for_each(|(i, out)| {
             let theta = std::f64::consts::PI * (i as f64 + 0.5) / rows as f64;
-            let row = grs.row(theta, cols);
-            for j in 0..cols {
+            let row = grs.row(theta, &longitudes);
+            let near = features.near_colatitude(theta);
+            for (j, r) in out.iter_mut().enumerate() {
                 let phi = 2.0 * std::f64::consts::PI * j as f64 / cols as f64;
-                grid[i * cols + j] = radius_at(theta, phi, row[j]).max(0.05 * c);
+                *r = radius_at(theta, phi, row[j], &near).max(0.05 * c);
             }
-        }
+        });
+        let pole_longitude = Longitudes::new(grs.max_degree, 1);
         let poles = [0.0, std::f64::consts::PI].map(|theta| {
-            let s = grs.row(theta, 1)[0];
-            radius_at(theta, 0.0, s).max(0.05 * c)
+            let s = grs.row(theta, &pole_longitude)[0];
+            radius_at(theta, 0.0, s, &features.near_colatitude(theta)).max(0.05 * c)
         });
         let mut mesh = Mesh::from_radius_grid(&grid, rows, cols, poles);
         let scale = self.mean_radius_m / mesh.volume_equivalent_radius();
         mesh.scale(scale);
         Ok(mesh)
+    }
+}
+
+/// `sin(m phi)` and `cos(m phi)` for every order `m` up to the highest degree at `cols` equally
+/// spaced longitudes from 0: the same for every colatitude row, so computed once.
+struct Longitudes {
+    orders: usize,
+    /// `(sin, cos)` of `m phi_j`, indexed `[j * orders + m]`.
+    sin_cos: Vec<(f64, f64)>,
+}
+
+impl Longitudes {
+    fn new(max_degree: usize, cols: usize) -> Self {
+        let orders = max_degree + 1;
+        let sin_cos = (0..cols)
+            .flat_map(|j| {
+                let phi = 2.0 * std::f64::consts::PI * j as f64 / cols as f64;
+                (0..orders).map(move |m| (m as f64 * phi).sin_cos())
+            })
+            .collect();
+        Self { orders, sin_cos }
     }
 }
 
@@ -232,10 +258,11 @@ impl GaussianRandomSphere {
         }
     }
 
-    /// `s` along one colatitude at `cols` equally spaced longitudes from 0.
+    /// `s` along one colatitude at the longitudes of `longitudes`.
     #[allow(clippy::needless_range_loop)] // the (l, m) indices are the maths
-    fn row(&self, theta: f64, cols: usize) -> Vec<f64> {
+    fn row(&self, theta: f64, longitudes: &Longitudes) -> Vec<f64> {
         let lmax = self.max_degree;
+        debug_assert_eq!(longitudes.orders, lmax + 1);
         let p = normalized_legendre(lmax, theta.cos());
         // Per order m: A_m = sum_l c_lm P_lm, B_m = sum_l s_lm P_lm (orthonormal real harmonics
         // carry sqrt(2) for m > 0).
@@ -252,14 +279,14 @@ impl GaussianRandomSphere {
                 b[m] += k * self.sin[l][m] * p[l][m];
             }
         }
-        (0..cols)
-            .map(|j| {
-                let phi = 2.0 * std::f64::consts::PI * j as f64 / cols as f64;
-                (0..=lmax)
-                    .map(|m| {
-                        let (s, c) = (m as f64 * phi).sin_cos();
-                        a[m] * c + b[m] * s
-                    })
+        longitudes
+            .sin_cos
+            .chunks_exact(longitudes.orders)
+            .map(|orders| {
+                orders
+                    .iter()
+                    .enumerate()
+                    .map(|(m, &(s, c))| a[m] * c + b[m] * s)
                     .sum()
             })
             .collect()
@@ -295,6 +322,25 @@ struct Feature {
     centre: Vec3,
     radius: f64,
     crater: bool,
+    /// Colatitude of the centre, rad.
+    colatitude: f64,
+    /// Angular radius of the relief, rad, and the cosine of its rejection angle (reach capped at pi).
+    reach: f64,
+    cos_reach: f64,
+}
+
+impl Feature {
+    fn new(centre: Vec3, radius: f64, crater: bool, body_radius: f64) -> Self {
+        let reach = if crater { 2.0 } else { 3.0 } * radius / body_radius;
+        Self {
+            centre,
+            radius,
+            crater,
+            colatitude: centre.z.clamp(-1.0, 1.0).acos(),
+            reach,
+            cos_reach: reach.min(std::f64::consts::PI).cos(),
+        }
+    }
 }
 
 struct Features {
@@ -322,11 +368,12 @@ fn draw_features(config: &ShapeConfig, rng: &mut ChaCha8Rng) -> Features {
         };
         let d = power_law(rng, range, slope);
         let [x, y, z]: [f64; 3] = UnitSphere.sample(rng);
-        list.push(Feature {
-            centre: Vec3::new(x, y, z),
-            radius: d / 2.0,
+        list.push(Feature::new(
+            Vec3::new(x, y, z),
+            d / 2.0,
             crater,
-        });
+            config.mean_radius_m,
+        ));
     }
     Features {
         list,
@@ -335,14 +382,26 @@ fn draw_features(config: &ShapeConfig, rng: &mut ChaCha8Rng) -> Features {
 }
 
 impl Features {
-    /// The radial relief (m) of all features at direction `u`.
-    fn relief(&self, u: Vec3) -> f64 {
+    /// The features whose relief can reach colatitude `theta`, in drawing order (so that the
+    /// relief sums over them in the same order as over the whole list). The angle between two
+    /// directions is at least their colatitude difference; the margin keeps every feature the
+    /// dot-product test in [`Self::relief`] could accept despite rounding.
+    fn near_colatitude(&self, theta: f64) -> Vec<&Feature> {
+        const MARGIN_RAD: f64 = 1e-4;
+        self.list
+            .iter()
+            .filter(|f| (f.colatitude - theta).abs() <= f.reach + MARGIN_RAD)
+            .collect()
+    }
+
+    /// The radial relief (m) at direction `u` of the features in `near` (those of
+    /// [`Self::near_colatitude`] at `u`'s colatitude).
+    fn relief(&self, near: &[&Feature], u: Vec3) -> f64 {
         let mut h = 0.0;
-        for f in &self.list {
-            let reach = if f.crater { 2.0 } else { 3.0 } * f.radius / self.body_radius;
+        for f in near {
             // Cheap rejection on the chord before the arc-cosine.
             let cos = u.dot(f.centre);
-            if cos < (reach.min(std::f64::consts::PI)).cos() {
+            if cos < f.cos_reach {
                 continue;
             }
             let x = cos.clamp(-1.0, 1.0).acos() * self.body_radius / f.radius;
@@ -444,6 +503,29 @@ mod tests {
         let c = config.build().unwrap();
         assert_eq!(a.vertices, b.vertices);
         assert_ne!(a.vertices, c.vertices);
+    }
+
+    #[test]
+    fn relief_of_the_nearby_features_is_the_relief_of_all() {
+        // The colatitude pre-selection must drop only features the full test rejects: the sums
+        // agree to the bit, poles and band edges included.
+        let config = ShapeConfig::didymos();
+        let mut rng = ChaCha8Rng::seed_from_u64(config.seed);
+        let features = draw_features(&config, &mut rng);
+        let all: Vec<&Feature> = features.list.iter().collect();
+        let mut nonzero = 0;
+        for i in 0..=400 {
+            let theta = std::f64::consts::PI * i as f64 / 400.0;
+            let near = features.near_colatitude(theta);
+            assert!(near.len() <= all.len());
+            for j in 0..97 {
+                let u = direction(theta, 2.0 * std::f64::consts::PI * j as f64 / 97.0);
+                let expected = features.relief(&all, u);
+                assert_eq!(features.relief(&near, u).to_bits(), expected.to_bits());
+                nonzero += usize::from(expected != 0.0);
+            }
+        }
+        assert!(nonzero > 5000, "{nonzero}");
     }
 
     #[test]
