@@ -64,6 +64,8 @@ pub struct Radiance {
 
 const NO_HIT: u32 = u32::MAX;
 const BAND: usize = 16;
+/// Side of the square blocks of z-buffer samples the shading pass works through.
+const SHADE_TILE: usize = 16;
 
 /// A triangle projected on a raster: 2-D vertices, a value interpolated linearly across it that the
 /// raster keeps the maximum of, and the owner's global triangle id.
@@ -73,16 +75,18 @@ struct ScreenTriangle {
     id: u32,
 }
 
-/// A raster of the maximum key and the owning triangle per sample.
+/// A raster of the maximum key and, when asked for, the owning triangle per sample.
 struct Raster {
     width: usize,
     height: usize,
     key: Vec<f32>,
+    /// Empty when the raster was made without ids.
     id: Vec<u32>,
 }
 
 /// Rasterises triangles, sample centres at integer coordinates; parallel over bands of rows.
-fn rasterize(width: usize, height: usize, triangles: &[ScreenTriangle]) -> Raster {
+/// Without `with_ids` only the keys are kept (a shadow map needs no owners).
+fn rasterize(width: usize, height: usize, triangles: &[ScreenTriangle], with_ids: bool) -> Raster {
     let bands = height.div_ceil(BAND);
     let mut bins: Vec<Vec<u32>> = vec![Vec::new(); bands];
     for (k, t) in triangles.iter().enumerate() {
@@ -96,19 +100,30 @@ fn rasterize(width: usize, height: usize, triangles: &[ScreenTriangle]) -> Raste
             bin.push(k as u32);
         }
     }
-    let mut key = vec![f32::NEG_INFINITY; width * height];
-    let mut id = vec![NO_HIT; width * height];
-    key.par_chunks_mut(BAND * width)
-        .zip(id.par_chunks_mut(BAND * width))
-        .zip(bins.par_iter())
-        .enumerate()
-        .for_each(|(band, ((key, id), bin))| {
-            let row0 = band * BAND;
-            let rows = key.len() / width;
-            for &k in bin {
-                draw_triangle(&triangles[k as usize], width, row0, rows, key, id);
-            }
-        });
+    // Zeroed allocations map their pages lazily; each band fills its own rows, so the page faults
+    // and the initialisation are spread over the threads instead of one serial memset.
+    let mut key = vec![0.0f32; width * height];
+    let mut id = vec![0u32; if with_ids { width * height } else { 0 }];
+    let draw_band = |band: usize, key: &mut [f32], id: &mut [u32]| {
+        key.fill(f32::NEG_INFINITY);
+        id.fill(NO_HIT);
+        let row0 = band * BAND;
+        let rows = key.len() / width;
+        for &k in &bins[band] {
+            draw_triangle(&triangles[k as usize], width, row0, rows, key, id);
+        }
+    };
+    let band_len = BAND * width;
+    if with_ids {
+        key.par_chunks_mut(band_len)
+            .zip(id.par_chunks_mut(band_len))
+            .enumerate()
+            .for_each(|(band, (key, id))| draw_band(band, key, id));
+    } else {
+        key.par_chunks_mut(band_len)
+            .enumerate()
+            .for_each(|(band, key)| draw_band(band, key, &mut []));
+    }
     Raster {
         width,
         height,
@@ -117,6 +132,7 @@ fn rasterize(width: usize, height: usize, triangles: &[ScreenTriangle]) -> Raste
     }
 }
 
+/// Draws one triangle into the band of `rows` rows from `row0`; `id` is empty or as long as `key`.
 fn draw_triangle(
     t: &ScreenTriangle,
     width: usize,
@@ -160,7 +176,9 @@ fn draw_triangle(
             let cell = line + x;
             if value > key[cell] {
                 key[cell] = value;
-                id[cell] = t.id;
+                if let Some(owner) = id.get_mut(cell) {
+                    *owner = t.id;
+                }
             }
         }
     }
@@ -197,7 +215,7 @@ impl CameraScene {
             .map(|b| {
                 b.mesh
                     .normals
-                    .iter()
+                    .par_iter()
                     .map(|&n| b.rotation.apply(n))
                     .collect()
             })
@@ -328,31 +346,38 @@ impl Renderer {
         let scene = CameraScene::new(bodies);
         let cam = &self.camera;
         // Camera pass: key = 1/z (linear in screen space), front faces only.
+        // (Collected in parallel; the order, which settles ties in the raster, stays the mesh's.)
         let mut screen = Vec::new();
         for (b, body) in bodies.iter().enumerate() {
             let verts = &scene.vertices[b];
-            for (k, t) in body.mesh.triangles.iter().enumerate() {
-                let [p0, p1, p2] = t.map(|i| verts[i as usize]);
-                if p0.z <= 1e-3 || p1.z <= 1e-3 || p2.z <= 1e-3 {
-                    continue;
-                }
-                if p0.dot((p1 - p0).cross(p2 - p0)) >= 0.0 {
-                    continue;
-                }
-                let project = |p: Vec3| {
-                    self.to_grid([
-                        cam.cx + cam.focal_px * p.x / p.z,
-                        cam.cy + cam.focal_px * p.y / p.z,
-                    ])
-                };
-                screen.push(ScreenTriangle {
-                    p: [project(p0), project(p1), project(p2)],
-                    key: [1.0 / p0.z, 1.0 / p1.z, 1.0 / p2.z],
-                    id: scene.offsets[b] + k as u32,
-                });
-            }
+            screen.par_extend(
+                body.mesh
+                    .triangles
+                    .par_iter()
+                    .enumerate()
+                    .filter_map(|(k, t)| {
+                        let [p0, p1, p2] = t.map(|i| verts[i as usize]);
+                        if p0.z <= 1e-3 || p1.z <= 1e-3 || p2.z <= 1e-3 {
+                            return None;
+                        }
+                        if p0.dot((p1 - p0).cross(p2 - p0)) >= 0.0 {
+                            return None;
+                        }
+                        let project = |p: Vec3| {
+                            self.to_grid([
+                                cam.cx + cam.focal_px * p.x / p.z,
+                                cam.cy + cam.focal_px * p.y / p.z,
+                            ])
+                        };
+                        Some(ScreenTriangle {
+                            p: [project(p0), project(p1), project(p2)],
+                            key: [1.0 / p0.z, 1.0 / p1.z, 1.0 / p2.z],
+                            id: scene.offsets[b] + k as u32,
+                        })
+                    }),
+            );
         }
-        let zbuf = rasterize(self.grid[0], self.grid[1], &screen);
+        let zbuf = rasterize(self.grid[0], self.grid[1], &screen, true);
         drop(screen);
         let shadow_maps: Vec<Option<ShadowMap>> = bodies
             .iter()
@@ -369,22 +394,34 @@ impl Renderer {
         // Shading pass.
         let (gw, gh) = (zbuf.width, zbuf.height);
         let mut shade = vec![0.0f32; gw * gh];
-        shade.par_chunks_mut(gw).enumerate().for_each(|(row, out)| {
-            for (col, value) in out.iter_mut().enumerate() {
-                let id = zbuf.id[row * gw + col];
-                if id == NO_HIT {
-                    continue;
+        // Square tiles rather than whole rows: neighbouring samples look up neighbouring shadow
+        // map texels, which then stay in cache.
+        shade
+            .par_chunks_mut(SHADE_TILE * gw)
+            .enumerate()
+            .for_each(|(band, out)| {
+                let rows = out.len() / gw;
+                for col0 in (0..gw).step_by(SHADE_TILE) {
+                    for r in 0..rows {
+                        let row = band * SHADE_TILE + r;
+                        for col in col0..(col0 + SHADE_TILE).min(gw) {
+                            let id = zbuf.id[row * gw + col];
+                            if id == NO_HIT {
+                                continue;
+                            }
+                            let (b, tri) = scene.locate(id);
+                            let u = self.grid_to_pixel([col as f64, row as f64]);
+                            let ray = Vec3::new(
+                                (u[0] - cam.cx) / cam.focal_px,
+                                (u[1] - cam.cy) / cam.focal_px,
+                                1.0,
+                            );
+                            out[r * gw + col] =
+                                self.shade_sample(bodies, &scene, &shadow_maps, b, tri, ray, sun);
+                        }
+                    }
                 }
-                let (b, tri) = scene.locate(id);
-                let u = self.grid_to_pixel([col as f64, row as f64]);
-                let ray = Vec3::new(
-                    (u[0] - cam.cx) / cam.focal_px,
-                    (u[1] - cam.cy) / cam.focal_px,
-                    1.0,
-                );
-                *value = self.shade_sample(bodies, &scene, &shadow_maps, b, tri, ray, sun);
-            }
-        });
+            });
         // Pixel integration through the distortion.
         let s = self.settings.supersampling;
         let (w, h) = (cam.width, cam.height);
@@ -395,10 +432,11 @@ impl Renderer {
             (-self.origin[0]).max(0) as usize * s,
             (-self.origin[1]).max(0) as usize * s,
         ];
-        let rows: Vec<(Vec<f32>, Vec<f64>)> = (0..h)
-            .into_par_iter()
-            .map(|y| {
-                let mut line = vec![0.0f32; w];
+        let mut values = vec![0.0f32; w * h];
+        let row_visible: Vec<Vec<f64>> = values
+            .par_chunks_mut(w)
+            .enumerate()
+            .map(|(y, line)| {
                 let mut visible = vec![0.0f64; bodies.len()];
                 for (x, out) in line.iter_mut().enumerate() {
                     let mut sum = 0.0f32;
@@ -427,13 +465,12 @@ impl Renderer {
                     }
                     *out = sum * inv;
                 }
-                (line, visible)
+                visible
             })
             .collect();
-        let mut values = Vec::with_capacity(w * h);
+        // Summed row by row in order, so the counts do not depend on the thread count.
         let mut visible_px = vec![0.0; bodies.len()];
-        for (line, visible) in rows {
-            values.extend_from_slice(&line);
+        for visible in row_visible {
             for (acc, v) in visible_px.iter_mut().zip(visible) {
                 *acc += v;
             }
@@ -561,20 +598,22 @@ impl ShadowMap {
                 continue;
             }
             let verts = &scene.vertices[b];
-            for (k, t) in body.mesh.triangles.iter().enumerate() {
-                let [p0, p1, p2] = t.map(|i| verts[i as usize]);
-                // Only the faces turned to the sun can be the first surface along a sun ray.
-                if sun.dot((p1 - p0).cross(p2 - p0)) <= 0.0 {
-                    continue;
-                }
-                triangles.push(ScreenTriangle {
-                    p: [to_map(p0), to_map(p1), to_map(p2)],
-                    key: [p0.dot(sun), p1.dot(sun), p2.dot(sun)].map(|k| k - centre.dot(sun)),
-                    id: scene.offsets[b] + k as u32,
-                });
-            }
+            triangles.par_extend(body.mesh.triangles.par_iter().enumerate().filter_map(
+                |(k, t)| {
+                    let [p0, p1, p2] = t.map(|i| verts[i as usize]);
+                    // Only the faces turned to the sun can be the first surface along a sun ray.
+                    if sun.dot((p1 - p0).cross(p2 - p0)) <= 0.0 {
+                        return None;
+                    }
+                    Some(ScreenTriangle {
+                        p: [to_map(p0), to_map(p1), to_map(p2)],
+                        key: [p0.dot(sun), p1.dot(sun), p2.dot(sun)].map(|k| k - centre.dot(sun)),
+                        id: scene.offsets[b] + k as u32,
+                    })
+                },
+            ));
         }
-        let raster = rasterize(side, side, &triangles);
+        let raster = rasterize(side, side, &triangles, false);
         Self {
             centre,
             e1,
@@ -595,15 +634,29 @@ impl ShadowMap {
         let gy = (q.dot(self.e2) + self.half) / self.texel - 0.5;
         let (x0, y0) = (gx.floor(), gy.floor());
         let (fx, fy) = (gx - x0, gy - y0);
-        let side = self.raster.width as f64;
-        let lit_at = |x: f64, y: f64| -> f64 {
-            if x < 0.0 || y < 0.0 || x >= side || y >= side {
-                return 1.0;
-            }
-            let occluder = self.raster.key[y as usize * self.raster.width + x as usize] as f64;
-            if occluder > depth { 0.0 } else { 1.0 }
+        let width = self.raster.width;
+        let side = width as f64;
+        let lit = |occluder: f32| if occluder as f64 > depth { 0.0 } else { 1.0 };
+        let [l00, l10, l01, l11] = if x0 >= 0.0 && y0 >= 0.0 && x0 + 1.0 < side && y0 + 1.0 < side {
+            // The whole 2 x 2 block is on the map (the usual case): one index.
+            let i = y0 as usize * width + x0 as usize;
+            let key = &self.raster.key[i..i + width + 2];
+            [key[0], key[1], key[width], key[width + 1]].map(lit)
+        } else {
+            // Off the map is lit.
+            let lit_at = |x: f64, y: f64| -> f64 {
+                if x < 0.0 || y < 0.0 || x >= side || y >= side {
+                    return 1.0;
+                }
+                lit(self.raster.key[y as usize * width + x as usize])
+            };
+            [
+                lit_at(x0, y0),
+                lit_at(x0 + 1.0, y0),
+                lit_at(x0, y0 + 1.0),
+                lit_at(x0 + 1.0, y0 + 1.0),
+            ]
         };
-        (1.0 - fy) * ((1.0 - fx) * lit_at(x0, y0) + fx * lit_at(x0 + 1.0, y0))
-            + fy * ((1.0 - fx) * lit_at(x0, y0 + 1.0) + fx * lit_at(x0 + 1.0, y0 + 1.0))
+        (1.0 - fy) * ((1.0 - fx) * l00 + fx * l10) + fy * ((1.0 - fx) * l01 + fx * l11)
     }
 }
