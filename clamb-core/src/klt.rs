@@ -166,7 +166,69 @@ pub enum KltError {
 /// Image pyramid in f32; level 0 is the full image.
 #[derive(Debug)]
 struct Pyramid {
-    levels: Vec<Vec<f32>>,
+    levels: Vec<Level>,
+}
+
+/// One pyramid level, stored inside a border of `pad` pixels that repeat the nearest edge pixel:
+/// windows reaching past the image edge read the clamped values without a border branch.
+#[derive(Debug)]
+struct Level {
+    width: usize,
+    height: usize,
+    pad: usize,
+    /// Length of a stored row: `width` plus the border on both sides.
+    stride: usize,
+    data: Vec<f32>,
+}
+
+impl Level {
+    fn new(width: usize, height: usize, pad: usize) -> Self {
+        let stride = width + 2 * pad;
+        Self {
+            width,
+            height,
+            pad,
+            stride,
+            data: vec![0.0; stride * (height + 2 * pad)],
+        }
+    }
+
+    /// Position in `data` of pixel (x, y), which may lie up to `pad` pixels outside the image.
+    fn index(&self, x: isize, y: isize) -> usize {
+        let pad = self.pad as isize;
+        debug_assert!(x >= -pad && x < (self.width + self.pad) as isize);
+        debug_assert!(y >= -pad && y < (self.height + self.pad) as isize);
+        ((y + pad) as usize) * self.stride + (x + pad) as usize
+    }
+
+    /// The `width` pixels of image row y.
+    fn row(&self, y: usize) -> &[f32] {
+        let start = (y + self.pad) * self.stride + self.pad;
+        &self.data[start..start + self.width]
+    }
+
+    fn row_mut(&mut self, y: usize) -> &mut [f32] {
+        let start = (y + self.pad) * self.stride + self.pad;
+        &mut self.data[start..start + self.width]
+    }
+
+    /// Repeats the edge pixels of the image into the border.
+    fn fill_border(&mut self) {
+        let (w, h, pad, stride) = (self.width, self.height, self.pad, self.stride);
+        for row in self.data[pad * stride..(pad + h) * stride].chunks_exact_mut(stride) {
+            let (left, right) = (row[pad], row[pad + w - 1]);
+            row[..pad].fill(left);
+            row[pad + w..].fill(right);
+        }
+        for y in 0..pad {
+            self.data
+                .copy_within(pad * stride..(pad + 1) * stride, y * stride);
+            self.data.copy_within(
+                (pad + h - 1) * stride..(pad + h) * stride,
+                (pad + h + y) * stride,
+            );
+        }
+    }
 }
 
 /// Level sizes of a pyramid over `width` x `height`.
@@ -180,8 +242,6 @@ fn level_sizes(width: usize, height: usize, levels: usize) -> Vec<(usize, usize)
 }
 
 const NO_FEATURE: u32 = u32::MAX;
-/// Largest patch side: the largest window plus the gradient border.
-const MAX_PATCH: usize = 63 + 2;
 /// Pixels tested at once by the non-maximum suppression (bits of its mask).
 const NMS_BLOCK: usize = 32;
 /// Corners a grid cell of side `min_distance` can hold while pairwise `min_distance` apart.
@@ -219,10 +279,13 @@ pub struct KltTracker {
 const LANES: usize = 8;
 
 /// Patches of one Lucas-Kanade solve. `template`, `grad_x`, `grad_y` and `warped` hold `window`
-/// rows of `stride` values (`window` rounded up to [`LANES`]); the padding columns stay zero.
+/// rows of `stride` values (`window` rounded up to [`LANES`]); the gradients are zero in the
+/// padding columns. `extended` holds `window + 2` rows of `extended_stride` values around the
+/// template, for its gradients.
 #[derive(Debug)]
 struct LkScratch {
     stride: usize,
+    extended_stride: usize,
     extended: Vec<f32>,
     template: Vec<f32>,
     grad_x: Vec<f32>,
@@ -248,22 +311,25 @@ impl KltTracker {
             levels += 1;
         }
         let sizes = level_sizes(width, height, levels);
+        let stride = window.next_multiple_of(LANES);
+        let extended_stride = (stride + 2).next_multiple_of(LANES);
+        // The border holds every read of a window whose centre is at most half a window outside
+        // the level (the tracking limit), lane padding and the gradient ring included.
+        let pad = extended_stride + 2;
         let pyramid = || Pyramid {
-            levels: sizes.iter().map(|&(w, h)| vec![0.0; w * h]).collect(),
+            levels: sizes.iter().map(|&(w, h)| Level::new(w, h, pad)).collect(),
         };
         let block = config.block_size as usize;
         let spacing = config.min_distance.max(1.0);
         let grid_w = (width as f32 / spacing).ceil() as usize + 1;
         let grid_h = (height as f32 / spacing).ceil() as usize + 1;
-        let stride = window.next_multiple_of(LANES);
         let n = window * stride;
-        let extended = (window + 2) * (window + 2);
         Ok(Self {
             width,
             height,
             reference: pyramid(),
             current: pyramid(),
-            filter_scratch: vec![0.0; width * height.div_ceil(2)],
+            filter_scratch: vec![0.0; (width + 2 * pad) * height.div_ceil(2)],
             response: vec![0.0; width * height],
             row_products: std::array::from_fn(|_| vec![0.0; width]),
             box_rows: (0..block)
@@ -277,7 +343,8 @@ impl KltTracker {
             features: Vec::with_capacity(config.max_features as usize),
             patch: LkScratch {
                 stride,
-                extended: vec![0.0; extended],
+                extended_stride,
+                extended: vec![0.0; (window + 2) * extended_stride],
                 template: vec![0.0; n],
                 grad_x: vec![0.0; n],
                 grad_y: vec![0.0; n],
@@ -326,18 +393,8 @@ impl KltTracker {
                 height: reference.height(),
             });
         }
-        build_pyramid(
-            &mut self.reference,
-            &self.sizes,
-            reference,
-            &mut self.filter_scratch,
-        );
-        build_pyramid(
-            &mut self.current,
-            &self.sizes,
-            current,
-            &mut self.filter_scratch,
-        );
+        build_pyramid(&mut self.reference, reference, &mut self.filter_scratch);
+        build_pyramid(&mut self.current, current, &mut self.filter_scratch);
         check(cancel)?;
         self.shi_tomasi_response();
         check(cancel)?;
@@ -359,11 +416,12 @@ impl KltTracker {
                 check(cancel)?;
             }
             let (x_ref, y_ref) = self.corners[k];
-            let Some((x, y, quality)) = self.track(Direction::Forward, x_ref, y_ref) else {
+            let Some((x, y)) = self.track(Direction::Forward, x_ref, y_ref) else {
                 lost += 1;
                 continue;
             };
-            let Some((xb, yb, _)) = self.track(Direction::Backward, x, y) else {
+            let quality = self.forward_correlation(x, y);
+            let Some((xb, yb)) = self.track(Direction::Backward, x, y) else {
                 lost += 1;
                 continue;
             };
@@ -412,9 +470,7 @@ impl KltTracker {
         let n = w - 2;
         let m = n - 2 * half;
         for y in 1..h - 1 {
-            let r0 = &image[(y - 1) * w..y * w];
-            let r1 = &image[y * w..(y + 1) * w];
-            let r2 = &image[(y + 1) * w..(y + 2) * w];
+            let (r0, r1, r2) = (image.row(y - 1), image.row(y), image.row(y + 1));
             let [pxx, pxy, pyy] = &mut self.row_products;
             let (pxx, pxy, pyy) = (&mut pxx[..n], &mut pxy[..n], &mut pyy[..n]);
             let (a0, b0, c0) = (&r0[..n], &r0[1..n + 1], &r0[2..n + 2]);
@@ -564,8 +620,9 @@ impl KltTracker {
     }
 
     /// Tracks the point (x, y) from one image of the pair into the other; returns the tracked
-    /// position and the window correlation, or None when the track is lost.
-    fn track(&mut self, direction: Direction, x: f32, y: f32) -> Option<(f32, f32, f32)> {
+    /// position, or None when the track is lost. Leaves the level-0 window around (x, y) in the
+    /// scratch template.
+    fn track(&mut self, direction: Direction, x: f32, y: f32) -> Option<(f32, f32)> {
         let (from, to) = match direction {
             Direction::Forward => (&self.reference, &self.current),
             Direction::Backward => (&self.current, &self.reference),
@@ -579,17 +636,16 @@ impl KltTracker {
         let scratch = &mut self.patch;
         let (mut gx, mut gy) = (0f32, 0f32);
         for level in (0..self.sizes.len()).rev() {
-            let (lw, lh) = self.sizes[level];
+            let (source, target) = (&from.levels[level], &to.levels[level]);
+            let (lw, lh) = (target.width, target.height);
             let scale = 1.0 / (1u32 << level) as f32;
             let (px, py) = (x * scale, y * scale);
             sample_patch(
-                &from.levels[level],
-                lw,
-                lh,
+                source,
                 px - half - 1.0,
                 py - half - 1.0,
                 win + 2,
-                win + 2,
+                scratch.extended_stride,
                 &mut scratch.extended,
             );
             let (a, b, c) = scharr_template(scratch, win);
@@ -600,6 +656,9 @@ impl KltTracker {
                 return None;
             }
             let (mut vx, mut vy) = (0f32, 0f32);
+            // The mismatch at the four pixel corners around the window; they only change when
+            // the window moves to another whole pixel, which is rare once close.
+            let mut corners: Option<((isize, isize), CornerMismatch)> = None;
             for _ in 0..self.config.max_iterations {
                 let (qx, qy) = (px + gx + vx, py + gy + vy);
                 let inside = qx >= -half
@@ -609,15 +668,19 @@ impl KltTracker {
                 if !inside {
                     return None;
                 }
-                let (bx, by) = mismatch_at(
-                    &to.levels[level],
-                    lw,
-                    lh,
-                    qx - half,
-                    qy - half,
-                    win,
-                    scratch,
-                );
+                let (weights, ix, iy) = bilinear_weights(qx - half, qy - half);
+                let sums = match corners {
+                    Some((at, sums)) if at == (ix, iy) => sums,
+                    _ => {
+                        let sums = corner_mismatch(target, ix, iy, win, scratch);
+                        corners = Some(((ix, iy), sums));
+                        sums
+                    }
+                };
+                let blend = |s: [f32; 4]| {
+                    weights[0] * s[0] + weights[1] * s[1] + weights[2] * s[2] + weights[3] * s[3]
+                };
+                let (bx, by) = (blend(sums.x), blend(sums.y));
                 let ex = (c * bx - b * by) / det;
                 let ey = (a * by - b * bx) / det;
                 if !(ex.is_finite() && ey.is_finite()) {
@@ -642,22 +705,24 @@ impl KltTracker {
             && ty >= 0.0
             && tx <= (self.width - 1) as f32
             && ty <= (self.height - 1) as f32;
-        if !inside {
-            return None;
-        }
-        let (w0, h0) = self.sizes[0];
+        inside.then_some((tx, ty))
+    }
+
+    /// Normalised cross-correlation of the reference window of the last forward track (the
+    /// template it left) and the current image's window around (x, y).
+    fn forward_correlation(&mut self, x: f32, y: f32) -> f32 {
+        let win = self.config.window as usize;
+        let half = (win / 2) as f32;
+        let scratch = &mut self.patch;
         sample_patch(
-            &to.levels[0],
-            w0,
-            h0,
-            tx - half,
-            ty - half,
+            &self.current.levels[0],
+            x - half,
+            y - half,
             win,
             scratch.stride,
             &mut scratch.warped,
         );
-        let quality = correlation(&scratch.template, &scratch.warped, win, scratch.stride);
-        Some((tx, ty, quality))
+        correlation(&scratch.template, &scratch.warped, win, scratch.stride)
     }
 }
 
@@ -698,83 +763,78 @@ fn grid_accepts(
     true
 }
 
+/// The `LANES` values of `v` from `at` on.
+#[inline(always)]
+fn lanes_at(v: &[f32], at: usize) -> &[f32; LANES] {
+    v[at..at + LANES].try_into().expect("slice of LANES values")
+}
+
 /// Template, Scharr gradients and gradient-matrix entries (sum gx^2, gx gy, gy^2) from the
 /// extended patch.
 fn scharr_template(scratch: &mut LkScratch, win: usize) -> (f32, f32, f32) {
-    let stride = win + 2;
-    let out_stride = scratch.stride;
+    let (stride, extended_stride) = (scratch.stride, scratch.extended_stride);
     let e = &scratch.extended;
-    let (mut a, mut b, mut c) = (0f32, 0f32, 0f32);
     for j in 0..win {
-        let r0 = &e[j * stride..(j + 1) * stride];
-        let r1 = &e[(j + 1) * stride..(j + 2) * stride];
-        let r2 = &e[(j + 2) * stride..(j + 3) * stride];
-        let t = &mut scratch.template[j * out_stride..][..win];
-        let ix = &mut scratch.grad_x[j * out_stride..][..win];
-        let iy = &mut scratch.grad_y[j * out_stride..][..win];
-        for i in 0..win {
-            let gx = (3.0 * (r0[i + 2] - r0[i])
-                + 10.0 * (r1[i + 2] - r1[i])
-                + 3.0 * (r2[i + 2] - r2[i]))
-                / 32.0;
-            let gy = (3.0 * (r2[i] - r0[i])
-                + 10.0 * (r2[i + 1] - r0[i + 1])
-                + 3.0 * (r2[i + 2] - r0[i + 2]))
-                / 32.0;
-            t[i] = r1[i + 1];
-            ix[i] = gx;
-            iy[i] = gy;
-            a += gx * gx;
-            b += gx * gy;
-            c += gy * gy;
+        let r0 = &e[j * extended_stride..][..stride + 2];
+        let r1 = &e[(j + 1) * extended_stride..][..stride + 2];
+        let r2 = &e[(j + 2) * extended_stride..][..stride + 2];
+        let row = j * stride..(j + 1) * stride;
+        // Whole lanes over the row, padding columns included (they are cleared below).
+        for (k, ((t, ix), iy)) in scratch.template[row.clone()]
+            .chunks_exact_mut(LANES)
+            .zip(scratch.grad_x[row.clone()].chunks_exact_mut(LANES))
+            .zip(scratch.grad_y[row.clone()].chunks_exact_mut(LANES))
+            .enumerate()
+        {
+            let i = k * LANES;
+            let (a0, b0, c0) = (lanes_at(r0, i), lanes_at(r0, i + 1), lanes_at(r0, i + 2));
+            let (a1, b1, c1) = (lanes_at(r1, i), lanes_at(r1, i + 1), lanes_at(r1, i + 2));
+            let (a2, b2, c2) = (lanes_at(r2, i), lanes_at(r2, i + 1), lanes_at(r2, i + 2));
+            // Into locals first: the compiler cannot tell the outputs from the inputs, and
+            // would otherwise keep every load after the previous lane's store (no vectors).
+            let (mut gx, mut gy) = ([0f32; LANES], [0f32; LANES]);
+            for l in 0..LANES {
+                gx[l] =
+                    (3.0 * (c0[l] - a0[l]) + 10.0 * (c1[l] - a1[l]) + 3.0 * (c2[l] - a2[l])) / 32.0;
+                gy[l] =
+                    (3.0 * (a2[l] - a0[l]) + 10.0 * (b2[l] - b0[l]) + 3.0 * (c2[l] - c0[l])) / 32.0;
+            }
+            ix.copy_from_slice(&gx);
+            iy.copy_from_slice(&gy);
+            t.copy_from_slice(b1);
+        }
+        scratch.grad_x[row.start + win..row.end].fill(0.0);
+        scratch.grad_y[row.start + win..row.end].fill(0.0);
+    }
+    let (mut a, mut b, mut c) = ([0f32; LANES], [0f32; LANES], [0f32; LANES]);
+    for (gx, gy) in scratch
+        .grad_x
+        .chunks_exact(LANES)
+        .zip(scratch.grad_y.chunks_exact(LANES))
+    {
+        for l in 0..LANES {
+            a[l] += gx[l] * gx[l];
+            b[l] += gx[l] * gy[l];
+            c[l] += gy[l] * gy[l];
         }
     }
-    (a, b, c)
+    (a.iter().sum(), b.iter().sum(), c.iter().sum())
 }
 
-/// Bilinear samples of `image` (lw x lh) at (x0 + i, y0 + j), i, j < n, into `out` (n rows of
-/// `stride` values, the first n of each written). All samples share one sub-pixel fraction;
-/// outside the image the border pixels are repeated.
-#[allow(clippy::too_many_arguments)]
-fn sample_patch(
-    image: &[f32],
-    lw: usize,
-    lh: usize,
-    x0: f32,
-    y0: f32,
-    n: usize,
-    stride: usize,
-    out: &mut [f32],
-) {
-    let ((w00, w01, w10, w11), ix, iy) = bilinear_weights(x0, y0);
-    let out = &mut out[..n * stride];
-    if ix >= 0 && iy >= 0 && (ix as usize) + n < lw && (iy as usize) + n < lh {
-        let (ix, iy) = (ix as usize, iy as usize);
-        for j in 0..n {
-            let r0 = &image[(iy + j) * lw + ix..][..n + 1];
-            let r1 = &image[(iy + j + 1) * lw + ix..][..n + 1];
-            let o = &mut out[j * stride..][..n];
-            for i in 0..n {
-                o[i] = w00 * r0[i] + w01 * r0[i + 1] + w10 * r1[i] + w11 * r1[i + 1];
-            }
-        }
-    } else {
-        // Near the border: clamp the n + 1 columns and rows once, then the same blend.
-        let mut columns = [0usize; MAX_PATCH + 1];
-        let mut rows = [0usize; MAX_PATCH + 1];
-        for k in 0..=n {
-            columns[k] = ix.saturating_add(k as isize).clamp(0, lw as isize - 1) as usize;
-            rows[k] = iy.saturating_add(k as isize).clamp(0, lh as isize - 1) as usize * lw;
-        }
-        for j in 0..n {
-            let (r0, r1) = (rows[j], rows[j + 1]);
-            let o = &mut out[j * stride..][..n];
-            for i in 0..n {
-                let (c0, c1) = (columns[i], columns[i + 1]);
-                o[i] = w00 * image[r0 + c0]
-                    + w01 * image[r0 + c1]
-                    + w10 * image[r1 + c0]
-                    + w11 * image[r1 + c1];
+/// Bilinear samples of `level` at (x0 + i, y0 + j), i < `cols`, j < `rows`, into `out` (rows of
+/// `cols` values; `cols` a multiple of [`LANES`]). All samples share one sub-pixel fraction;
+/// past the image edge they read the border, i.e. the edge pixels repeated.
+fn sample_patch(level: &Level, x0: f32, y0: f32, rows: usize, cols: usize, out: &mut [f32]) {
+    let ([w00, w01, w10, w11], ix, iy) = bilinear_weights(x0, y0);
+    let start = level.index(ix, iy);
+    for (j, o) in out[..rows * cols].chunks_exact_mut(cols).enumerate() {
+        let r0 = &level.data[start + j * level.stride..][..cols + 1];
+        let r1 = &level.data[start + (j + 1) * level.stride..][..cols + 1];
+        for (i, o) in (0..cols).step_by(LANES).zip(o.chunks_exact_mut(LANES)) {
+            let (a0, a1) = (lanes_at(r0, i), lanes_at(r0, i + 1));
+            let (b0, b1) = (lanes_at(r1, i), lanes_at(r1, i + 1));
+            for l in 0..LANES {
+                o[l] = w00 * a0[l] + w01 * a1[l] + w10 * b0[l] + w11 * b1[l];
             }
         }
     }
@@ -782,89 +842,82 @@ fn sample_patch(
 
 /// Bilinear weights (w00, w01, w10, w11) and the integer corner of a patch starting at (x0, y0).
 #[inline(always)]
-fn bilinear_weights(x0: f32, y0: f32) -> ((f32, f32, f32, f32), isize, isize) {
+fn bilinear_weights(x0: f32, y0: f32) -> ([f32; 4], isize, isize) {
     let (fx0, fy0) = (x0.floor(), y0.floor());
     let (fx, fy) = (x0 - fx0, y0 - fy0);
     (
-        (
+        [
             (1.0 - fx) * (1.0 - fy),
             fx * (1.0 - fy),
             (1.0 - fx) * fy,
             fx * fy,
-        ),
+        ],
         fx0 as isize,
         fy0 as isize,
     )
 }
 
-/// [`mismatch`] of the patch of `image` (lw x lh) starting at (x0, y0). Where the window is
-/// inside the image the bilinear samples are blended on the fly into the same partial sums
-/// (same weights, same lanes, same order: the same sums as sampling into
-/// `warped` first, which is what happens near the border).
-fn mismatch_at(
-    image: &[f32],
-    lw: usize,
-    lh: usize,
-    x0: f32,
-    y0: f32,
+/// The image mismatch vector of a Lucas-Kanade iteration, the sums over the window of
+/// `(template - warped) * grad_x` and `* grad_y`, for the window sampled without interpolation
+/// at each of the four pixel corners (0, 0), (1, 0), (0, 1), (1, 1) around it. The bilinear
+/// weights are linear in the samples and sum to one, so blending these four with the weights
+/// gives the mismatch of the interpolated window.
+#[derive(Debug, Clone, Copy)]
+struct CornerMismatch {
+    x: [f32; 4],
+    y: [f32; 4],
+}
+
+/// [`CornerMismatch`] of the window of `level` whose top-left pixel is (ix, iy), in [`LANES`]
+/// partial sums (the padding columns have zero gradient and add nothing).
+fn corner_mismatch(
+    level: &Level,
+    ix: isize,
+    iy: isize,
     win: usize,
-    scratch: &mut LkScratch,
-) -> (f32, f32) {
+    scratch: &LkScratch,
+) -> CornerMismatch {
     let stride = scratch.stride;
-    let ((w00, w01, w10, w11), ix, iy) = bilinear_weights(x0, y0);
-    // The padding columns may run past the row end into the next row: they have zero gradient,
-    // so any finite pixel there adds nothing; only the slice must stay inside the image.
-    let fits = |ix: usize, iy: usize| (iy + win) * lw + ix + stride < image.len();
-    if ix >= 0 && iy >= 0 && (ix as usize) + win < lw && fits(ix as usize, iy as usize) {
-        let (ix, iy) = (ix as usize, iy as usize);
-        let (mut sx, mut sy) = ([0f32; LANES], [0f32; LANES]);
-        for j in 0..win {
-            let r0 = &image[(iy + j) * lw + ix..][..stride + 1];
-            let r1 = &image[(iy + j + 1) * lw + ix..][..stride + 1];
-            fn lanes(v: &[f32]) -> std::slice::ChunksExact<'_, f32> {
-                v.chunks_exact(LANES)
-            }
-            let row = j * stride..(j + 1) * stride;
-            // Whole-lane chunks of the two rows, shifted by 0 and 1, and of the template: plain
-            // vector loads.
-            for (((((a0, a1), b0), b1), (t, gx)), gy) in lanes(&r0[..stride])
-                .zip(lanes(&r0[1..]))
-                .zip(lanes(&r1[..stride]))
-                .zip(lanes(&r1[1..]))
-                .zip(lanes(&scratch.template[row.clone()]).zip(lanes(&scratch.grad_x[row.clone()])))
-                .zip(lanes(&scratch.grad_y[row]))
-            {
-                for l in 0..LANES {
-                    let v = w00 * a0[l] + w01 * a1[l] + w10 * b0[l] + w11 * b1[l];
-                    let e = t[l] - v;
-                    sx[l] += e * gx[l];
-                    sy[l] += e * gy[l];
+    let start = level.index(ix, iy);
+    // Eight sums of SUM_LANES lanes each fit the vector registers of the narrowest target.
+    const SUM_LANES: usize = 4;
+    let (mut sx, mut sy) = ([[0f32; SUM_LANES]; 4], [[0f32; SUM_LANES]; 4]);
+    for j in 0..win {
+        let r0 = &level.data[start + j * level.stride..][..stride + 1];
+        let r1 = &level.data[start + (j + 1) * level.stride..][..stride + 1];
+        let row = j * stride..(j + 1) * stride;
+        let (template, grad_x, grad_y) = (
+            &scratch.template[row.clone()],
+            &scratch.grad_x[row.clone()],
+            &scratch.grad_y[row],
+        );
+        for i in (0..stride).step_by(LANES) {
+            let (t, gx, gy) = (
+                lanes_at(template, i),
+                lanes_at(grad_x, i),
+                lanes_at(grad_y, i),
+            );
+            let corners = [
+                lanes_at(r0, i),
+                lanes_at(r0, i + 1),
+                lanes_at(r1, i),
+                lanes_at(r1, i + 1),
+            ];
+            for half in (0..LANES).step_by(SUM_LANES) {
+                for (k, v) in corners.iter().enumerate() {
+                    for l in 0..SUM_LANES {
+                        let e = t[half + l] - v[half + l];
+                        sx[k][l] += e * gx[half + l];
+                        sy[k][l] += e * gy[half + l];
+                    }
                 }
             }
         }
-        return (sx.iter().sum(), sy.iter().sum());
     }
-    sample_patch(image, lw, lh, x0, y0, win, stride, &mut scratch.warped);
-    mismatch(scratch)
-}
-
-/// The image mismatch vector of one Lucas-Kanade iteration: the sums over the window of
-/// `(template - warped) * grad_x` and `* grad_y`, as [`LANES`] partial sums (the padding columns
-/// have zero gradient and add nothing).
-fn mismatch(scratch: &LkScratch) -> (f32, f32) {
-    let (mut sx, mut sy) = ([0f32; LANES], [0f32; LANES]);
-    for (((t, w), gx), gy) in (scratch.template.chunks_exact(LANES))
-        .zip(scratch.warped.chunks_exact(LANES))
-        .zip(scratch.grad_x.chunks_exact(LANES))
-        .zip(scratch.grad_y.chunks_exact(LANES))
-    {
-        for l in 0..LANES {
-            let e = t[l] - w[l];
-            sx[l] += e * gx[l];
-            sy[l] += e * gy[l];
-        }
+    CornerMismatch {
+        x: sx.map(|s| s.iter().sum()),
+        y: sy.map(|s| s.iter().sum()),
     }
-    (sx.iter().sum(), sy.iter().sum())
 }
 
 /// Zero-mean normalised cross-correlation of two `win x win` patches stored with row `stride`
@@ -892,63 +945,48 @@ fn correlation(a: &[f32], b: &[f32], win: usize, stride: usize) -> f32 {
 
 /// Level 0 scaled to an 8-bit range, then each level from the one below with the 5-tap binomial
 /// kernel (1 4 6 4 1) / 16 in both directions, border pixels repeated, even pixels kept.
-fn build_pyramid(
-    pyramid: &mut Pyramid,
-    sizes: &[(usize, usize)],
-    image: &GrayImage,
-    scratch: &mut [f32],
-) {
+fn build_pyramid(pyramid: &mut Pyramid, image: &GrayImage, scratch: &mut [f32]) {
     let scale = 255.0 / image.bit_depth().max_value() as f32;
-    for (out, &v) in pyramid.levels[0].iter_mut().zip(image.pixels()) {
-        *out = v as f32 * scale;
+    let first = &mut pyramid.levels[0];
+    for (y, row) in image.pixels().chunks_exact(image.width()).enumerate() {
+        for (out, &v) in first.row_mut(y).iter_mut().zip(row) {
+            *out = v as f32 * scale;
+        }
     }
-    for level in 1..sizes.len() {
-        let (w, h) = sizes[level - 1];
-        let (w2, h2) = sizes[level];
+    first.fill_border();
+    for level in 1..pyramid.levels.len() {
         let (lower, upper) = pyramid.levels.split_at_mut(level);
-        pyr_down(&lower[level - 1], w, h, &mut upper[0], w2, h2, scratch);
+        pyr_down(&lower[level - 1], &mut upper[0], scratch);
     }
 }
 
-fn pyr_down(
-    src: &[f32],
-    w: usize,
-    h: usize,
-    dst: &mut [f32],
-    w2: usize,
-    h2: usize,
-    tmp: &mut [f32],
-) {
-    // Vertical pass on full rows (contiguous), then the horizontal pass on half as many rows.
-    for j in 0..h2 {
-        let row = |k: isize| {
-            let y = (2 * j as isize + k).clamp(0, h as isize - 1) as usize;
-            &src[y * w..(y + 1) * w]
-        };
+/// `dst` (half the size of `src`, rounded up) from `src` with the binomial kernel; `tmp` holds
+/// `dst.height` rows of `src.stride` values. Both borders must be at least 2 pixels.
+fn pyr_down(src: &Level, dst: &mut Level, tmp: &mut [f32]) {
+    let stride = src.stride;
+    let left = -(src.pad as isize);
+    // Vertical pass on whole stored rows (contiguous; the border holds the repeated edge), then
+    // the horizontal pass on half as many rows.
+    for (j, out) in tmp[..dst.height * stride]
+        .chunks_exact_mut(stride)
+        .enumerate()
+    {
+        let row = |k: isize| &src.data[src.index(left, 2 * j as isize + k)..][..stride];
         let (a, b, c, d, e) = (row(-2), row(-1), row(0), row(1), row(2));
-        let out = &mut tmp[j * w..(j + 1) * w];
-        for i in 0..w {
+        for i in 0..stride {
             out[i] = a[i] + 4.0 * (b[i] + d[i]) + 6.0 * c[i] + e[i];
         }
     }
-    for j in 0..h2 {
-        let row = &tmp[j * w..(j + 1) * w];
-        let out = &mut dst[j * w2..(j + 1) * w2];
-        let at = |x: isize| row[x.clamp(0, w as isize - 1) as usize];
-        // Interior outputs (all five taps inside the row) in one branch-free loop; the few at
-        // either end with the border repeated.
-        let interior = 1.min(w2)..((w - 1) / 2).clamp(1.min(w2), w2);
-        for (i, o) in out[interior.clone()].iter_mut().enumerate() {
-            let k = 2 * (i + interior.start);
+    for j in 0..dst.height {
+        // Columns -2 ..= 2 * width of the source row, so output i is centred on index 2 i + 2.
+        let row = &tmp[j * stride + src.pad - 2..][..2 * dst.width + 3];
+        for (i, o) in dst.row_mut(j).iter_mut().enumerate() {
+            let k = 2 * i + 2;
             let sum = row[k - 2] + 4.0 * (row[k - 1] + row[k + 1]) + 6.0 * row[k] + row[k + 2];
             *o = sum / 256.0;
         }
-        for i in (0..interior.start).chain(interior.end..w2) {
-            let x = 2 * i as isize;
-            let sum = at(x - 2) + 4.0 * (at(x - 1) + at(x + 1)) + 6.0 * at(x) + at(x + 2);
-            out[i] = sum / 256.0;
-        }
     }
+    dst.fill_border();
 }
 
 /// Distance from the border inside which no corner is taken (the structure-tensor block must fit
@@ -1046,9 +1084,17 @@ mod tests {
         ] {
             let src: Vec<f32> = (0..w * h).map(|_| rng.gen_range(0.0f32..255.0)).collect();
             let (w2, h2) = (w.div_ceil(2), h.div_ceil(2));
-            let mut dst = vec![f32::NAN; w2 * h2];
-            let mut tmp = vec![0.0; w * h2];
-            pyr_down(&src, w, h, &mut dst, w2, h2, &mut tmp);
+            // The narrowest border the reduction takes.
+            let mut level = Level::new(w, h, 2);
+            for (y, row) in src.chunks_exact(w).enumerate() {
+                level.row_mut(y).copy_from_slice(row);
+            }
+            level.fill_border();
+            let mut reduced = Level::new(w2, h2, 2);
+            reduced.data.fill(f32::NAN);
+            let mut tmp = vec![0.0; level.stride * h2];
+            pyr_down(&level, &mut reduced, &mut tmp);
+            let dst: Vec<f32> = (0..h2).flat_map(|y| reduced.row(y).to_vec()).collect();
             for (k, (&fast, &slow)) in dst.iter().zip(&naive_pyr_down(&src, w, h)).enumerate() {
                 // Only float rounding separates the separable f32 filter from the f64 sum.
                 assert!(
