@@ -242,7 +242,7 @@ fn level_sizes(width: usize, height: usize, levels: usize) -> Vec<(usize, usize)
 }
 
 const NO_FEATURE: u32 = u32::MAX;
-/// Pixels tested at once by the non-maximum suppression (bits of its mask).
+/// Pixels tested at once by the non-maximum suppression (a multiple of 8).
 const NMS_BLOCK: usize = 32;
 /// Corners a grid cell of side `min_distance` can hold while pairwise `min_distance` apart.
 const GRID_SLOTS: usize = 4;
@@ -258,14 +258,16 @@ pub struct KltTracker {
     current: Pyramid,
     /// Horizontal pass of the pyramid filter.
     filter_scratch: Vec<f32>,
-    /// Shi-Tomasi response of the reference image.
-    response: Vec<f32>,
+    /// Shi-Tomasi response of the last three rows of the reference image (row y in slot y % 3),
+    /// zero outside the columns it is computed on.
+    response_rows: [Vec<f32>; 3],
     /// Gradient products of one row, then their horizontal box sums for `block_size` rows.
     row_products: [Vec<f32>; 3],
     box_rows: Vec<[Vec<f32>; 3]>,
     /// Block sums of the three products for one row.
     vertical: [Vec<f32>; 3],
-    /// Local maxima above the quality threshold: (response, pixel index).
+    /// Local maxima of the response, then those above the quality threshold: (response, pixel
+    /// index), in raster order.
     candidates: Vec<(f32, u32)>,
     grid: Vec<u32>,
     grid_w: usize,
@@ -330,7 +332,7 @@ impl KltTracker {
             reference: pyramid(),
             current: pyramid(),
             filter_scratch: vec![0.0; (width + 2 * pad) * height.div_ceil(2)],
-            response: vec![0.0; width * height],
+            response_rows: std::array::from_fn(|_| vec![0.0; width]),
             row_products: std::array::from_fn(|_| vec![0.0; width]),
             box_rows: (0..block)
                 .map(|_| std::array::from_fn(|_| vec![0.0; width]))
@@ -393,15 +395,7 @@ impl KltTracker {
                 height: reference.height(),
             });
         }
-        build_pyramid(&mut self.reference, reference, &mut self.filter_scratch);
-        build_pyramid(&mut self.current, current, &mut self.filter_scratch);
-        check(cancel)?;
-        self.shi_tomasi_response();
-        check(cancel)?;
-        self.select_corners();
-        check(cancel)?;
-
-        let detected = self.corners.len() as u16;
+        let (detected, lost, fb_rejected) = self.frame_pair(reference, current, cancel)?;
         let mut flags = KltFlags::default();
         if detected == 0 {
             flags.insert(KltFlags::NO_FEATURES);
@@ -409,6 +403,41 @@ impl KltTracker {
         if detected < self.config.max_features {
             flags.insert(KltFlags::FEWER_FEATURES);
         }
+        if lost > 0 {
+            flags.insert(KltFlags::FEATURES_LOST);
+        }
+        if fb_rejected > 0 {
+            flags.insert(KltFlags::FB_REJECTED);
+        }
+        if self.features.len() >= self.config.min_tracked.max(1) as usize {
+            flags.insert(KltFlags::VALID);
+        }
+        Ok(KltReport {
+            flags,
+            features: &self.features,
+            detected,
+            lost,
+            fb_rejected,
+            elapsed: start.elapsed(),
+        })
+    }
+
+    /// Pyramids, corners and tracks of one frame pair into `features`; returns the corners
+    /// detected, lost and dropped by the forward-backward check.
+    fn frame_pair(
+        &mut self,
+        reference: &GrayImage,
+        current: &GrayImage,
+        cancel: &CancelToken,
+    ) -> Result<(u16, u16, u16), KltError> {
+        build_pyramid(&mut self.reference, reference, &mut self.filter_scratch);
+        build_pyramid(&mut self.current, current, &mut self.filter_scratch);
+        check(cancel)?;
+        let max = self.corner_candidates();
+        check(cancel)?;
+        self.select_corners(max);
+        check(cancel)?;
+        let detected = self.corners.len() as u16;
         let (mut lost, mut fb_rejected) = (0u16, 0u16);
         self.features.clear();
         for k in 0..self.corners.len() {
@@ -439,33 +468,23 @@ impl KltTracker {
                 fb_error,
             });
         }
-        if lost > 0 {
-            flags.insert(KltFlags::FEATURES_LOST);
-        }
-        if fb_rejected > 0 {
-            flags.insert(KltFlags::FB_REJECTED);
-        }
-        if self.features.len() >= self.config.min_tracked.max(1) as usize {
-            flags.insert(KltFlags::VALID);
-        }
-        Ok(KltReport {
-            flags,
-            features: &self.features,
-            detected,
-            lost,
-            fb_rejected,
-            elapsed: start.elapsed(),
-        })
+        Ok((detected, lost, fb_rejected))
     }
 
-    /// Minimum eigenvalue of the block-summed Sobel structure tensor of reference level 0; zero
-    /// within `feature_margin` of the border.
-    fn shi_tomasi_response(&mut self) {
+    /// Local maxima of the Shi-Tomasi response into `candidates`; returns the largest response.
+    /// The response is the minimum eigenvalue of the block-summed Sobel structure tensor of
+    /// reference level 0, zero within `feature_margin` of the border. Rows are made one at a time
+    /// and suppressed as soon as their lower neighbour exists, so the response never leaves the
+    /// cache.
+    fn corner_candidates(&mut self) -> f32 {
         let (w, h) = (self.width, self.height);
         let image = &self.reference.levels[0];
         let block = self.config.block_size as usize;
         let half = block / 2;
-        self.response.fill(0.0);
+        let margin = feature_margin(&self.config);
+        let span = w - 2 * margin;
+        let mut max = [0f32; LANES];
+        self.candidates.clear();
         // Products exist on columns 1..w-1; box sums on columns 1+half..w-1-half.
         let n = w - 2;
         let m = n - 2 * half;
@@ -509,70 +528,78 @@ impl KltTracker {
                     }
                 }
             }
-            let out = &mut self.response[centre * w + 1 + half..centre * w + 1 + half + m];
+            let out = &mut self.response_rows[centre % 3][1 + half..1 + half + m];
             let [vxx, vxy, vyy] = &self.vertical;
             let (vxx, vxy, vyy) = (&vxx[..m], &vxy[..m], &vyy[..m]);
-            for i in 0..m {
-                let (a, b, c) = (vxx[i], vxy[i], vyy[i]);
-                let d = a - c;
-                out[i] = 0.5 * ((a + c) - (d * d + 4.0 * b * b).sqrt());
+            // Whole lanes into locals first (see `scharr_template`), the maximum in lanes too:
+            // order does not matter for it.
+            let whole = m / LANES * LANES;
+            for (i, out) in (0..whole).step_by(LANES).zip(out.chunks_exact_mut(LANES)) {
+                let (a, b, c) = (lanes_at(vxx, i), lanes_at(vxy, i), lanes_at(vyy, i));
+                let mut v = [0f32; LANES];
+                for l in 0..LANES {
+                    v[l] = min_eigenvalue(a[l], b[l], c[l]);
+                    max[l] = max[l].max(v[l]);
+                }
+                out.copy_from_slice(&v);
             }
-        }
-    }
-
-    /// Strongest local maxima of the response above `quality_level` x the maximum, kept at least
-    /// `min_distance` apart, into `corners`.
-    fn select_corners(&mut self) {
-        let (w, h) = (self.width, self.height);
-        let margin = feature_margin(&self.config);
-        self.corners.clear();
-        self.candidates.clear();
-        let max = self.response.iter().fold(0f32, |m, &v| m.max(v));
-        if max.is_nan() || max <= 0.0 {
-            return;
-        }
-        let threshold = (self.config.quality_level * max).max(f32::MIN_POSITIVE);
-        let r = &self.response;
-        let span = w - 2 * margin;
-        for y in margin..h - margin {
-            // Nine equal-length views of the 3 x 3 neighbourhood, so the scan has no bounds checks.
-            let view = |dy: usize, dx: usize| &r[(y + dy - 1) * w + margin + dx - 1..][..span];
-            let (ul, uc, ur) = (view(0, 0), view(0, 1), view(0, 2));
-            let (ml, mc, mr) = (view(1, 0), view(1, 1), view(1, 2));
-            let (dl, dc, dr) = (view(2, 0), view(2, 1), view(2, 2));
-            // Strictly above the neighbours before it in raster order, not below the ones after
-            // it: exactly one pixel of a plateau survives. The test runs branch-free on blocks
-            // of NMS_BLOCK pixels into a bit mask (it vectorises); only the maxima are visited.
-            let keep = |i: usize| {
-                let v = mc[i];
-                // The response is finite (sums of products of finite pixels), so these are the
-                // plain negations of "below threshold or not above its row neighbours".
-                (v >= threshold)
-                    & (v > ml[i])
-                    & (v >= mr[i])
-                    & (v > ul[i])
-                    & (v > uc[i])
-                    & (v > ur[i])
-                    & (v >= dl[i])
-                    & (v >= dc[i])
-                    & (v >= dr[i])
-            };
+            for i in whole..m {
+                out[i] = min_eigenvalue(vxx[i], vxy[i], vyy[i]);
+                max[0] = max[0].max(out[i]);
+            }
+            // Row `centre - 1` has both neighbours now.
+            let y = centre - 1;
+            if !(margin..h - margin).contains(&y) {
+                continue;
+            }
+            let [up, middle, down] = [y - 1, y, y + 1].map(|r| &self.response_rows[r % 3]);
+            // Nine equal-length views of the 3 x 3 neighbourhood, in raster order.
+            let views = [
+                (up, 0),
+                (up, 1),
+                (up, 2),
+                (middle, 0),
+                (middle, 1),
+                (middle, 2),
+                (down, 0),
+                (down, 1),
+                (down, 2),
+            ]
+            .map(|(row, dx)| &row[margin + dx - 1..][..span]);
+            // The test runs branch-free on blocks of NMS_BLOCK pixels (it vectorises); only the
+            // maxima are visited. The quality threshold needs the maximum of the whole image, so
+            // it is applied to the candidates afterwards.
             for start in (0..span).step_by(NMS_BLOCK) {
-                let bits =
-                    |len: usize| (0..len).fold(0u32, |m, k| m | (keep(start + k) as u32) << k);
-                // A constant trip count on full blocks lets the compiler unroll and vectorise.
-                let mut mask = if start + NMS_BLOCK <= span {
-                    bits(NMS_BLOCK)
-                } else {
-                    bits(span - start)
-                };
-                while mask != 0 {
-                    let i = start + mask.trailing_zeros() as usize;
-                    mask &= mask - 1;
-                    self.candidates.push((mc[i], (y * w + margin + i) as u32));
+                let len = NMS_BLOCK.min(span - start);
+                let block_views = views.map(|v| &v[start..start + len]);
+                let mut kept = [0u8; NMS_BLOCK];
+                local_maxima(block_views, f32::MIN_POSITIVE, &mut kept[..len]);
+                // Eight bytes at a time: a set bit k sits in byte k / 8.
+                for (c, bytes) in kept.chunks_exact(8).enumerate() {
+                    let mut mask = u64::from_le_bytes(bytes.try_into().expect("eight bytes"));
+                    while mask != 0 {
+                        let i = start + 8 * c + mask.trailing_zeros() as usize / 8;
+                        mask &= mask - 1;
+                        self.candidates
+                            .push((views[4][i], (y * w + margin + i) as u32));
+                    }
                 }
             }
         }
+        max.iter().fold(0f32, |m, &v| m.max(v))
+    }
+
+    /// Strongest candidates above `quality_level` x `max`, kept at least `min_distance` apart,
+    /// into `corners`.
+    fn select_corners(&mut self, max: f32) {
+        let w = self.width;
+        self.corners.clear();
+        if max.is_nan() || max <= 0.0 {
+            self.candidates.clear();
+            return;
+        }
+        let threshold = (self.config.quality_level * max).max(f32::MIN_POSITIVE);
+        self.candidates.retain(|&(v, _)| v >= threshold);
         let max_features = self.config.max_features as usize;
         let min_distance = self.config.min_distance;
         let spacing = min_distance.max(1.0);
@@ -656,9 +683,10 @@ impl KltTracker {
                 return None;
             }
             let (mut vx, mut vy) = (0f32, 0f32);
-            // The mismatch at the four pixel corners around the window; they only change when
-            // the window moves to another whole pixel, which is rare once close.
-            let mut corners: Option<((isize, isize), CornerMismatch)> = None;
+            // The mismatch of the interpolated window blends those of the windows at the four
+            // whole pixels around it; they are kept, as the next iterations mostly land on the
+            // same pixels.
+            let mut known = PixelMismatches::default();
             for _ in 0..self.config.max_iterations {
                 let (qx, qy) = (px + gx + vx, py + gy + vy);
                 let inside = qx >= -half
@@ -669,18 +697,23 @@ impl KltTracker {
                     return None;
                 }
                 let (weights, ix, iy) = bilinear_weights(qx - half, qy - half);
-                let sums = match corners {
-                    Some((at, sums)) if at == (ix, iy) => sums,
-                    _ => {
-                        let sums = corner_mismatch(target, ix, iy, win, scratch);
-                        corners = Some(((ix, iy), sums));
-                        sums
-                    }
-                };
-                let blend = |s: [f32; 4]| {
-                    weights[0] * s[0] + weights[1] * s[1] + weights[2] * s[2] + weights[3] * s[3]
-                };
-                let (bx, by) = (blend(sums.x), blend(sums.y));
+                let (mut bx, mut by) = (0f32, 0f32);
+                for (weight, at) in
+                    weights
+                        .iter()
+                        .zip([(ix, iy), (ix + 1, iy), (ix, iy + 1), (ix + 1, iy + 1)])
+                {
+                    let [sx, sy] = match known.get(at) {
+                        Some(sums) => sums,
+                        None => {
+                            let sums = pixel_mismatch(target, at.0, at.1, win, scratch);
+                            known.insert(at, sums);
+                            sums
+                        }
+                    };
+                    bx += weight * sx;
+                    by += weight * sy;
+                }
                 let ex = (c * bx - b * by) / det;
                 let ey = (a * by - b * bx) / det;
                 if !(ex.is_finite() && ey.is_finite()) {
@@ -730,6 +763,36 @@ impl KltTracker {
 enum Direction {
     Forward,
     Backward,
+}
+
+/// Smaller eigenvalue of the symmetric 2 x 2 matrix [a b; b c].
+#[inline(always)]
+fn min_eigenvalue(a: f32, b: f32, c: f32) -> f32 {
+    let d = a - c;
+    0.5 * ((a + c) - (d * d + 4.0 * b * b).sqrt())
+}
+
+/// `kept[i]` = 1 where the centre view's value is at or above `threshold` and a local maximum:
+/// strictly above the neighbours before it in raster order, not below the ones after it, so
+/// exactly one pixel of a plateau survives. `views` are the 3 x 3 neighbours in raster order
+/// (the centre is the fifth), each as long as `kept`.
+fn local_maxima(views: [&[f32]; 9], threshold: f32, kept: &mut [u8]) {
+    let n = kept.len();
+    let [ul, uc, ur, ml, mc, mr, dl, dc, dr] = views.map(|v| &v[..n]);
+    for i in 0..n {
+        let v = mc[i];
+        // The response is finite (sums of products of finite pixels), so these are the plain
+        // negations of "below threshold or not above its neighbours".
+        kept[i] = ((v >= threshold)
+            & (v > ml[i])
+            & (v >= mr[i])
+            & (v > ul[i])
+            & (v > uc[i])
+            & (v > ur[i])
+            & (v >= dl[i])
+            & (v >= dc[i])
+            & (v >= dr[i])) as u8;
+    }
 }
 
 /// Whether a corner at (x, y) in grid cell (cx, cy) is at least `min_distance` from every corner
@@ -833,9 +896,12 @@ fn sample_patch(level: &Level, x0: f32, y0: f32, rows: usize, cols: usize, out: 
         for (i, o) in (0..cols).step_by(LANES).zip(o.chunks_exact_mut(LANES)) {
             let (a0, a1) = (lanes_at(r0, i), lanes_at(r0, i + 1));
             let (b0, b1) = (lanes_at(r1, i), lanes_at(r1, i + 1));
+            // Into a local first (see `scharr_template`).
+            let mut v = [0f32; LANES];
             for l in 0..LANES {
-                o[l] = w00 * a0[l] + w01 * a1[l] + w10 * b0[l] + w11 * b1[l];
+                v[l] = w00 * a0[l] + w01 * a1[l] + w10 * b0[l] + w11 * b1[l];
             }
+            o.copy_from_slice(&v);
         }
     }
 }
@@ -858,65 +924,62 @@ fn bilinear_weights(x0: f32, y0: f32) -> ([f32; 4], isize, isize) {
 }
 
 /// The image mismatch vector of a Lucas-Kanade iteration, the sums over the window of
-/// `(template - warped) * grad_x` and `* grad_y`, for the window sampled without interpolation
-/// at each of the four pixel corners (0, 0), (1, 0), (0, 1), (1, 1) around it. The bilinear
-/// weights are linear in the samples and sum to one, so blending these four with the weights
-/// gives the mismatch of the interpolated window.
-#[derive(Debug, Clone, Copy)]
-struct CornerMismatch {
-    x: [f32; 4],
-    y: [f32; 4],
-}
-
-/// [`CornerMismatch`] of the window of `level` whose top-left pixel is (ix, iy), in [`LANES`]
-/// partial sums (the padding columns have zero gradient and add nothing).
-fn corner_mismatch(
+/// `(template - image) * grad_x` and `* grad_y`, for the window of `level` taken without
+/// interpolation with its top-left pixel at (ix, iy). The bilinear weights are linear in the
+/// samples and sum to one, so blending the four around a sub-pixel position with its weights
+/// gives the mismatch of the interpolated window. In [`LANES`] partial sums (the padding columns
+/// have zero gradient and add nothing).
+fn pixel_mismatch(
     level: &Level,
     ix: isize,
     iy: isize,
     win: usize,
     scratch: &LkScratch,
-) -> CornerMismatch {
+) -> [f32; 2] {
     let stride = scratch.stride;
     let start = level.index(ix, iy);
-    // Eight sums of SUM_LANES lanes each fit the vector registers of the narrowest target.
-    const SUM_LANES: usize = 4;
-    let (mut sx, mut sy) = ([[0f32; SUM_LANES]; 4], [[0f32; SUM_LANES]; 4]);
+    let (mut sx, mut sy) = ([0f32; LANES], [0f32; LANES]);
     for j in 0..win {
-        let r0 = &level.data[start + j * level.stride..][..stride + 1];
-        let r1 = &level.data[start + (j + 1) * level.stride..][..stride + 1];
+        let image = &level.data[start + j * level.stride..][..stride];
         let row = j * stride..(j + 1) * stride;
-        let (template, grad_x, grad_y) = (
-            &scratch.template[row.clone()],
-            &scratch.grad_x[row.clone()],
-            &scratch.grad_y[row],
-        );
-        for i in (0..stride).step_by(LANES) {
-            let (t, gx, gy) = (
-                lanes_at(template, i),
-                lanes_at(grad_x, i),
-                lanes_at(grad_y, i),
-            );
-            let corners = [
-                lanes_at(r0, i),
-                lanes_at(r0, i + 1),
-                lanes_at(r1, i),
-                lanes_at(r1, i + 1),
-            ];
-            for half in (0..LANES).step_by(SUM_LANES) {
-                for (k, v) in corners.iter().enumerate() {
-                    for l in 0..SUM_LANES {
-                        let e = t[half + l] - v[half + l];
-                        sx[k][l] += e * gx[half + l];
-                        sy[k][l] += e * gy[half + l];
-                    }
-                }
+        for (((v, t), gx), gy) in image
+            .chunks_exact(LANES)
+            .zip(scratch.template[row.clone()].chunks_exact(LANES))
+            .zip(scratch.grad_x[row.clone()].chunks_exact(LANES))
+            .zip(scratch.grad_y[row].chunks_exact(LANES))
+        {
+            for l in 0..LANES {
+                let e = t[l] - v[l];
+                sx[l] += e * gx[l];
+                sy[l] += e * gy[l];
             }
         }
     }
-    CornerMismatch {
-        x: sx.map(|s| s.iter().sum()),
-        y: sy.map(|s| s.iter().sum()),
+    [sx.iter().sum(), sy.iter().sum()]
+}
+
+/// [`pixel_mismatch`] of the last whole-pixel positions of one level's iterations.
+#[derive(Debug, Default)]
+struct PixelMismatches {
+    at: [(isize, isize); 8],
+    sums: [[f32; 2]; 8],
+    len: usize,
+    /// Slot of the next new entry (the oldest one goes).
+    next: usize,
+}
+
+impl PixelMismatches {
+    fn get(&self, at: (isize, isize)) -> Option<[f32; 2]> {
+        (0..self.len)
+            .find(|&k| self.at[k] == at)
+            .map(|k| self.sums[k])
+    }
+
+    fn insert(&mut self, at: (isize, isize), sums: [f32; 2]) {
+        self.at[self.next] = at;
+        self.sums[self.next] = sums;
+        self.next = (self.next + 1) % self.at.len();
+        self.len = (self.len + 1).min(self.at.len());
     }
 }
 
@@ -977,13 +1040,25 @@ fn pyr_down(src: &Level, dst: &mut Level, tmp: &mut [f32]) {
             out[i] = a[i] + 4.0 * (b[i] + d[i]) + 6.0 * c[i] + e[i];
         }
     }
+    let sum = |row: &[f32], k: usize| {
+        (row[k - 2] + 4.0 * (row[k - 1] + row[k + 1]) + 6.0 * row[k] + row[k + 2]) / 256.0
+    };
     for j in 0..dst.height {
         // Columns -2 ..= 2 * width of the source row, so output i is centred on index 2 i + 2.
         let row = &tmp[j * stride + src.pad - 2..][..2 * dst.width + 3];
-        for (i, o) in dst.row_mut(j).iter_mut().enumerate() {
-            let k = 2 * i + 2;
-            let sum = row[k - 2] + 4.0 * (row[k - 1] + row[k + 1]) + 6.0 * row[k] + row[k + 2];
-            *o = sum / 256.0;
+        let out = dst.row_mut(j);
+        let whole = out.len() / LANES * LANES;
+        // Whole lanes into a local first (see `scharr_template`), then the rest.
+        for (c, o) in out[..whole].chunks_exact_mut(LANES).enumerate() {
+            let row = &row[2 * c * LANES..][..2 * LANES + 3];
+            let mut v = [0f32; LANES];
+            for (l, v) in v.iter_mut().enumerate() {
+                *v = sum(row, 2 * l + 2);
+            }
+            o.copy_from_slice(&v);
+        }
+        for (i, o) in out.iter_mut().enumerate().skip(whole) {
+            *o = sum(row, 2 * i + 2);
         }
     }
     dst.fill_border();
