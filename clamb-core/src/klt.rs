@@ -287,6 +287,8 @@ const LANES: usize = 8;
 #[derive(Debug)]
 struct LkScratch {
     stride: usize,
+    /// 1 on the window's columns, 0 on the lane padding (`stride` values).
+    in_window: Vec<f32>,
     extended_stride: usize,
     extended: Vec<f32>,
     template: Vec<f32>,
@@ -345,6 +347,7 @@ impl KltTracker {
             features: Vec::with_capacity(config.max_features as usize),
             patch: LkScratch {
                 stride,
+                in_window: (0..stride).map(|i| f32::from(i < window)).collect(),
                 extended_stride,
                 extended: vec![0.0; (window + 2) * extended_stride],
                 template: vec![0.0; n],
@@ -837,12 +840,13 @@ fn lanes_at(v: &[f32], at: usize) -> &[f32; LANES] {
 fn scharr_template(scratch: &mut LkScratch, win: usize) -> (f32, f32, f32) {
     let (stride, extended_stride) = (scratch.stride, scratch.extended_stride);
     let e = &scratch.extended;
+    let (mut a, mut b, mut c) = ([0f32; LANES], [0f32; LANES], [0f32; LANES]);
     for j in 0..win {
         let r0 = &e[j * extended_stride..][..stride + 2];
         let r1 = &e[(j + 1) * extended_stride..][..stride + 2];
         let r2 = &e[(j + 2) * extended_stride..][..stride + 2];
         let row = j * stride..(j + 1) * stride;
-        // Whole lanes over the row, padding columns included (they are cleared below).
+        // Whole lanes over the row; the mask clears the gradients of the padding columns.
         for (k, ((t, ix), iy)) in scratch.template[row.clone()]
             .chunks_exact_mut(LANES)
             .zip(scratch.grad_x[row.clone()].chunks_exact_mut(LANES))
@@ -855,30 +859,22 @@ fn scharr_template(scratch: &mut LkScratch, win: usize) -> (f32, f32, f32) {
             let (a2, b2, c2) = (lanes_at(r2, i), lanes_at(r2, i + 1), lanes_at(r2, i + 2));
             // Into locals first: the compiler cannot tell the outputs from the inputs, and
             // would otherwise keep every load after the previous lane's store (no vectors).
+            let mask = lanes_at(&scratch.in_window, i);
             let (mut gx, mut gy) = ([0f32; LANES], [0f32; LANES]);
             for l in 0..LANES {
-                gx[l] =
-                    (3.0 * (c0[l] - a0[l]) + 10.0 * (c1[l] - a1[l]) + 3.0 * (c2[l] - a2[l])) / 32.0;
-                gy[l] =
-                    (3.0 * (a2[l] - a0[l]) + 10.0 * (b2[l] - b0[l]) + 3.0 * (c2[l] - c0[l])) / 32.0;
+                gx[l] = mask[l]
+                    * ((3.0 * (c0[l] - a0[l]) + 10.0 * (c1[l] - a1[l]) + 3.0 * (c2[l] - a2[l]))
+                        / 32.0);
+                gy[l] = mask[l]
+                    * ((3.0 * (a2[l] - a0[l]) + 10.0 * (b2[l] - b0[l]) + 3.0 * (c2[l] - c0[l]))
+                        / 32.0);
+                a[l] += gx[l] * gx[l];
+                b[l] += gx[l] * gy[l];
+                c[l] += gy[l] * gy[l];
             }
             ix.copy_from_slice(&gx);
             iy.copy_from_slice(&gy);
             t.copy_from_slice(b1);
-        }
-        scratch.grad_x[row.start + win..row.end].fill(0.0);
-        scratch.grad_y[row.start + win..row.end].fill(0.0);
-    }
-    let (mut a, mut b, mut c) = ([0f32; LANES], [0f32; LANES], [0f32; LANES]);
-    for (gx, gy) in scratch
-        .grad_x
-        .chunks_exact(LANES)
-        .zip(scratch.grad_y.chunks_exact(LANES))
-    {
-        for l in 0..LANES {
-            a[l] += gx[l] * gx[l];
-            b[l] += gx[l] * gy[l];
-            c[l] += gy[l] * gy[l];
         }
     }
     (a.iter().sum(), b.iter().sum(), c.iter().sum())
