@@ -166,7 +166,69 @@ pub enum KltError {
 /// Image pyramid in f32; level 0 is the full image.
 #[derive(Debug)]
 struct Pyramid {
-    levels: Vec<Vec<f32>>,
+    levels: Vec<Level>,
+}
+
+/// One pyramid level, stored inside a border of `pad` pixels that repeat the nearest edge pixel:
+/// windows reaching past the image edge read the clamped values without a border branch.
+#[derive(Debug)]
+struct Level {
+    width: usize,
+    height: usize,
+    pad: usize,
+    /// Length of a stored row: `width` plus the border on both sides.
+    stride: usize,
+    data: Vec<f32>,
+}
+
+impl Level {
+    fn new(width: usize, height: usize, pad: usize) -> Self {
+        let stride = width + 2 * pad;
+        Self {
+            width,
+            height,
+            pad,
+            stride,
+            data: vec![0.0; stride * (height + 2 * pad)],
+        }
+    }
+
+    /// Position in `data` of pixel (x, y), which may lie up to `pad` pixels outside the image.
+    fn index(&self, x: isize, y: isize) -> usize {
+        let pad = self.pad as isize;
+        debug_assert!(x >= -pad && x < (self.width + self.pad) as isize);
+        debug_assert!(y >= -pad && y < (self.height + self.pad) as isize);
+        ((y + pad) as usize) * self.stride + (x + pad) as usize
+    }
+
+    /// The `width` pixels of image row y.
+    fn row(&self, y: usize) -> &[f32] {
+        let start = (y + self.pad) * self.stride + self.pad;
+        &self.data[start..start + self.width]
+    }
+
+    fn row_mut(&mut self, y: usize) -> &mut [f32] {
+        let start = (y + self.pad) * self.stride + self.pad;
+        &mut self.data[start..start + self.width]
+    }
+
+    /// Repeats the edge pixels of the image into the border.
+    fn fill_border(&mut self) {
+        let (w, h, pad, stride) = (self.width, self.height, self.pad, self.stride);
+        for row in self.data[pad * stride..(pad + h) * stride].chunks_exact_mut(stride) {
+            let (left, right) = (row[pad], row[pad + w - 1]);
+            row[..pad].fill(left);
+            row[pad + w..].fill(right);
+        }
+        for y in 0..pad {
+            self.data
+                .copy_within(pad * stride..(pad + 1) * stride, y * stride);
+            self.data.copy_within(
+                (pad + h - 1) * stride..(pad + h) * stride,
+                (pad + h + y) * stride,
+            );
+        }
+    }
 }
 
 /// Level sizes of a pyramid over `width` x `height`.
@@ -180,9 +242,7 @@ fn level_sizes(width: usize, height: usize, levels: usize) -> Vec<(usize, usize)
 }
 
 const NO_FEATURE: u32 = u32::MAX;
-/// Largest patch side: the largest window plus the gradient border.
-const MAX_PATCH: usize = 63 + 2;
-/// Pixels tested at once by the non-maximum suppression (bits of its mask).
+/// Pixels tested at once by the non-maximum suppression (a multiple of 8).
 const NMS_BLOCK: usize = 32;
 /// Corners a grid cell of side `min_distance` can hold while pairwise `min_distance` apart.
 const GRID_SLOTS: usize = 4;
@@ -198,14 +258,16 @@ pub struct KltTracker {
     current: Pyramid,
     /// Horizontal pass of the pyramid filter.
     filter_scratch: Vec<f32>,
-    /// Shi-Tomasi response of the reference image.
-    response: Vec<f32>,
+    /// Shi-Tomasi response of the last three rows of the reference image (row y in slot y % 3),
+    /// zero outside the columns it is computed on.
+    response_rows: [Vec<f32>; 3],
     /// Gradient products of one row, then their horizontal box sums for `block_size` rows.
     row_products: [Vec<f32>; 3],
     box_rows: Vec<[Vec<f32>; 3]>,
     /// Block sums of the three products for one row.
     vertical: [Vec<f32>; 3],
-    /// Local maxima above the quality threshold: (response, pixel index).
+    /// Local maxima of the response, then those above the quality threshold: (response, pixel
+    /// index), in raster order.
     candidates: Vec<(f32, u32)>,
     grid: Vec<u32>,
     grid_w: usize,
@@ -219,10 +281,15 @@ pub struct KltTracker {
 const LANES: usize = 8;
 
 /// Patches of one Lucas-Kanade solve. `template`, `grad_x`, `grad_y` and `warped` hold `window`
-/// rows of `stride` values (`window` rounded up to [`LANES`]); the padding columns stay zero.
+/// rows of `stride` values (`window` rounded up to [`LANES`]); the gradients are zero in the
+/// padding columns. `extended` holds `window + 2` rows of `extended_stride` values around the
+/// template, for its gradients.
 #[derive(Debug)]
 struct LkScratch {
     stride: usize,
+    /// 1 on the window's columns, 0 on the lane padding (`stride` values).
+    in_window: Vec<f32>,
+    extended_stride: usize,
     extended: Vec<f32>,
     template: Vec<f32>,
     grad_x: Vec<f32>,
@@ -248,23 +315,26 @@ impl KltTracker {
             levels += 1;
         }
         let sizes = level_sizes(width, height, levels);
+        let stride = window.next_multiple_of(LANES);
+        let extended_stride = (stride + 2).next_multiple_of(LANES);
+        // The border holds every read of a window whose centre is at most half a window outside
+        // the level (the tracking limit), lane padding and the gradient ring included.
+        let pad = extended_stride + 2;
         let pyramid = || Pyramid {
-            levels: sizes.iter().map(|&(w, h)| vec![0.0; w * h]).collect(),
+            levels: sizes.iter().map(|&(w, h)| Level::new(w, h, pad)).collect(),
         };
         let block = config.block_size as usize;
         let spacing = config.min_distance.max(1.0);
         let grid_w = (width as f32 / spacing).ceil() as usize + 1;
         let grid_h = (height as f32 / spacing).ceil() as usize + 1;
-        let stride = window.next_multiple_of(LANES);
         let n = window * stride;
-        let extended = (window + 2) * (window + 2);
         Ok(Self {
             width,
             height,
             reference: pyramid(),
             current: pyramid(),
-            filter_scratch: vec![0.0; width * height.div_ceil(2)],
-            response: vec![0.0; width * height],
+            filter_scratch: vec![0.0; (width + 2 * pad) * height.div_ceil(2)],
+            response_rows: std::array::from_fn(|_| vec![0.0; width]),
             row_products: std::array::from_fn(|_| vec![0.0; width]),
             box_rows: (0..block)
                 .map(|_| std::array::from_fn(|_| vec![0.0; width]))
@@ -277,7 +347,9 @@ impl KltTracker {
             features: Vec::with_capacity(config.max_features as usize),
             patch: LkScratch {
                 stride,
-                extended: vec![0.0; extended],
+                in_window: (0..stride).map(|i| f32::from(i < window)).collect(),
+                extended_stride,
+                extended: vec![0.0; (window + 2) * extended_stride],
                 template: vec![0.0; n],
                 grad_x: vec![0.0; n],
                 grad_y: vec![0.0; n],
@@ -326,60 +398,13 @@ impl KltTracker {
                 height: reference.height(),
             });
         }
-        build_pyramid(
-            &mut self.reference,
-            &self.sizes,
-            reference,
-            &mut self.filter_scratch,
-        );
-        build_pyramid(
-            &mut self.current,
-            &self.sizes,
-            current,
-            &mut self.filter_scratch,
-        );
-        check(cancel)?;
-        self.shi_tomasi_response();
-        check(cancel)?;
-        self.select_corners();
-        check(cancel)?;
-
-        let detected = self.corners.len() as u16;
+        let (detected, lost, fb_rejected) = self.frame_pair(reference, current, cancel)?;
         let mut flags = KltFlags::default();
         if detected == 0 {
             flags.insert(KltFlags::NO_FEATURES);
         }
         if detected < self.config.max_features {
             flags.insert(KltFlags::FEWER_FEATURES);
-        }
-        let (mut lost, mut fb_rejected) = (0u16, 0u16);
-        self.features.clear();
-        for k in 0..self.corners.len() {
-            if k % 64 == 63 {
-                check(cancel)?;
-            }
-            let (x_ref, y_ref) = self.corners[k];
-            let Some((x, y, quality)) = self.track(Direction::Forward, x_ref, y_ref) else {
-                lost += 1;
-                continue;
-            };
-            let Some((xb, yb, _)) = self.track(Direction::Backward, x, y) else {
-                lost += 1;
-                continue;
-            };
-            let fb_error = (xb - x_ref).hypot(yb - y_ref);
-            if fb_error.is_nan() || fb_error > self.config.fb_threshold {
-                fb_rejected += 1;
-                continue;
-            }
-            self.features.push(TrackedFeature {
-                x_ref,
-                y_ref,
-                x,
-                y,
-                quality,
-                fb_error,
-            });
         }
         if lost > 0 {
             flags.insert(KltFlags::FEATURES_LOST);
@@ -400,21 +425,74 @@ impl KltTracker {
         })
     }
 
-    /// Minimum eigenvalue of the block-summed Sobel structure tensor of reference level 0; zero
-    /// within `feature_margin` of the border.
-    fn shi_tomasi_response(&mut self) {
+    /// Pyramids, corners and tracks of one frame pair into `features`; returns the corners
+    /// detected, lost and dropped by the forward-backward check.
+    fn frame_pair(
+        &mut self,
+        reference: &GrayImage,
+        current: &GrayImage,
+        cancel: &CancelToken,
+    ) -> Result<(u16, u16, u16), KltError> {
+        build_pyramid(&mut self.reference, reference, &mut self.filter_scratch);
+        build_pyramid(&mut self.current, current, &mut self.filter_scratch);
+        check(cancel)?;
+        let max = self.corner_candidates();
+        check(cancel)?;
+        self.select_corners(max);
+        check(cancel)?;
+        let detected = self.corners.len() as u16;
+        let (mut lost, mut fb_rejected) = (0u16, 0u16);
+        self.features.clear();
+        for k in 0..self.corners.len() {
+            if k % 64 == 63 {
+                check(cancel)?;
+            }
+            let (x_ref, y_ref) = self.corners[k];
+            let Some((x, y)) = self.track(Direction::Forward, x_ref, y_ref) else {
+                lost += 1;
+                continue;
+            };
+            let quality = self.forward_correlation(x, y);
+            let Some((xb, yb)) = self.track(Direction::Backward, x, y) else {
+                lost += 1;
+                continue;
+            };
+            let fb_error = (xb - x_ref).hypot(yb - y_ref);
+            if fb_error.is_nan() || fb_error > self.config.fb_threshold {
+                fb_rejected += 1;
+                continue;
+            }
+            self.features.push(TrackedFeature {
+                x_ref,
+                y_ref,
+                x,
+                y,
+                quality,
+                fb_error,
+            });
+        }
+        Ok((detected, lost, fb_rejected))
+    }
+
+    /// Local maxima of the Shi-Tomasi response into `candidates`; returns the largest response.
+    /// The response is the minimum eigenvalue of the block-summed Sobel structure tensor of
+    /// reference level 0, zero within `feature_margin` of the border. Rows are made one at a time
+    /// and suppressed as soon as their lower neighbour exists, so the response never leaves the
+    /// cache.
+    fn corner_candidates(&mut self) -> f32 {
         let (w, h) = (self.width, self.height);
         let image = &self.reference.levels[0];
         let block = self.config.block_size as usize;
         let half = block / 2;
-        self.response.fill(0.0);
+        let margin = feature_margin(&self.config);
+        let span = w - 2 * margin;
+        let mut max = [0f32; LANES];
+        self.candidates.clear();
         // Products exist on columns 1..w-1; box sums on columns 1+half..w-1-half.
         let n = w - 2;
         let m = n - 2 * half;
         for y in 1..h - 1 {
-            let r0 = &image[(y - 1) * w..y * w];
-            let r1 = &image[y * w..(y + 1) * w];
-            let r2 = &image[(y + 1) * w..(y + 2) * w];
+            let (r0, r1, r2) = (image.row(y - 1), image.row(y), image.row(y + 1));
             let [pxx, pxy, pyy] = &mut self.row_products;
             let (pxx, pxy, pyy) = (&mut pxx[..n], &mut pxy[..n], &mut pyy[..n]);
             let (a0, b0, c0) = (&r0[..n], &r0[1..n + 1], &r0[2..n + 2]);
@@ -453,70 +531,78 @@ impl KltTracker {
                     }
                 }
             }
-            let out = &mut self.response[centre * w + 1 + half..centre * w + 1 + half + m];
+            let out = &mut self.response_rows[centre % 3][1 + half..1 + half + m];
             let [vxx, vxy, vyy] = &self.vertical;
             let (vxx, vxy, vyy) = (&vxx[..m], &vxy[..m], &vyy[..m]);
-            for i in 0..m {
-                let (a, b, c) = (vxx[i], vxy[i], vyy[i]);
-                let d = a - c;
-                out[i] = 0.5 * ((a + c) - (d * d + 4.0 * b * b).sqrt());
+            // Whole lanes into locals first (see `scharr_template`), the maximum in lanes too:
+            // order does not matter for it.
+            let whole = m / LANES * LANES;
+            for (i, out) in (0..whole).step_by(LANES).zip(out.chunks_exact_mut(LANES)) {
+                let (a, b, c) = (lanes_at(vxx, i), lanes_at(vxy, i), lanes_at(vyy, i));
+                let mut v = [0f32; LANES];
+                for l in 0..LANES {
+                    v[l] = min_eigenvalue(a[l], b[l], c[l]);
+                    max[l] = max[l].max(v[l]);
+                }
+                out.copy_from_slice(&v);
             }
-        }
-    }
-
-    /// Strongest local maxima of the response above `quality_level` x the maximum, kept at least
-    /// `min_distance` apart, into `corners`.
-    fn select_corners(&mut self) {
-        let (w, h) = (self.width, self.height);
-        let margin = feature_margin(&self.config);
-        self.corners.clear();
-        self.candidates.clear();
-        let max = self.response.iter().fold(0f32, |m, &v| m.max(v));
-        if max.is_nan() || max <= 0.0 {
-            return;
-        }
-        let threshold = (self.config.quality_level * max).max(f32::MIN_POSITIVE);
-        let r = &self.response;
-        let span = w - 2 * margin;
-        for y in margin..h - margin {
-            // Nine equal-length views of the 3 x 3 neighbourhood, so the scan has no bounds checks.
-            let view = |dy: usize, dx: usize| &r[(y + dy - 1) * w + margin + dx - 1..][..span];
-            let (ul, uc, ur) = (view(0, 0), view(0, 1), view(0, 2));
-            let (ml, mc, mr) = (view(1, 0), view(1, 1), view(1, 2));
-            let (dl, dc, dr) = (view(2, 0), view(2, 1), view(2, 2));
-            // Strictly above the neighbours before it in raster order, not below the ones after
-            // it: exactly one pixel of a plateau survives. The test runs branch-free on blocks
-            // of NMS_BLOCK pixels into a bit mask (it vectorises); only the maxima are visited.
-            let keep = |i: usize| {
-                let v = mc[i];
-                // The response is finite (sums of products of finite pixels), so these are the
-                // plain negations of "below threshold or not above its row neighbours".
-                (v >= threshold)
-                    & (v > ml[i])
-                    & (v >= mr[i])
-                    & (v > ul[i])
-                    & (v > uc[i])
-                    & (v > ur[i])
-                    & (v >= dl[i])
-                    & (v >= dc[i])
-                    & (v >= dr[i])
-            };
+            for i in whole..m {
+                out[i] = min_eigenvalue(vxx[i], vxy[i], vyy[i]);
+                max[0] = max[0].max(out[i]);
+            }
+            // Row `centre - 1` has both neighbours now.
+            let y = centre - 1;
+            if !(margin..h - margin).contains(&y) {
+                continue;
+            }
+            let [up, middle, down] = [y - 1, y, y + 1].map(|r| &self.response_rows[r % 3]);
+            // Nine equal-length views of the 3 x 3 neighbourhood, in raster order.
+            let views = [
+                (up, 0),
+                (up, 1),
+                (up, 2),
+                (middle, 0),
+                (middle, 1),
+                (middle, 2),
+                (down, 0),
+                (down, 1),
+                (down, 2),
+            ]
+            .map(|(row, dx)| &row[margin + dx - 1..][..span]);
+            // The test runs branch-free on blocks of NMS_BLOCK pixels (it vectorises); only the
+            // maxima are visited. The quality threshold needs the maximum of the whole image, so
+            // it is applied to the candidates afterwards.
             for start in (0..span).step_by(NMS_BLOCK) {
-                let bits =
-                    |len: usize| (0..len).fold(0u32, |m, k| m | (keep(start + k) as u32) << k);
-                // A constant trip count on full blocks lets the compiler unroll and vectorise.
-                let mut mask = if start + NMS_BLOCK <= span {
-                    bits(NMS_BLOCK)
-                } else {
-                    bits(span - start)
-                };
-                while mask != 0 {
-                    let i = start + mask.trailing_zeros() as usize;
-                    mask &= mask - 1;
-                    self.candidates.push((mc[i], (y * w + margin + i) as u32));
+                let len = NMS_BLOCK.min(span - start);
+                let block_views = views.map(|v| &v[start..start + len]);
+                let mut kept = [0u8; NMS_BLOCK];
+                local_maxima(block_views, f32::MIN_POSITIVE, &mut kept[..len]);
+                // Eight bytes at a time: a set bit k sits in byte k / 8.
+                for (c, bytes) in kept.chunks_exact(8).enumerate() {
+                    let mut mask = u64::from_le_bytes(bytes.try_into().expect("eight bytes"));
+                    while mask != 0 {
+                        let i = start + 8 * c + mask.trailing_zeros() as usize / 8;
+                        mask &= mask - 1;
+                        self.candidates
+                            .push((views[4][i], (y * w + margin + i) as u32));
+                    }
                 }
             }
         }
+        max.iter().fold(0f32, |m, &v| m.max(v))
+    }
+
+    /// Strongest candidates above `quality_level` x `max`, kept at least `min_distance` apart,
+    /// into `corners`.
+    fn select_corners(&mut self, max: f32) {
+        let w = self.width;
+        self.corners.clear();
+        if max.is_nan() || max <= 0.0 {
+            self.candidates.clear();
+            return;
+        }
+        let threshold = (self.config.quality_level * max).max(f32::MIN_POSITIVE);
+        self.candidates.retain(|&(v, _)| v >= threshold);
         let max_features = self.config.max_features as usize;
         let min_distance = self.config.min_distance;
         let spacing = min_distance.max(1.0);
@@ -564,8 +650,9 @@ impl KltTracker {
     }
 
     /// Tracks the point (x, y) from one image of the pair into the other; returns the tracked
-    /// position and the window correlation, or None when the track is lost.
-    fn track(&mut self, direction: Direction, x: f32, y: f32) -> Option<(f32, f32, f32)> {
+    /// position, or None when the track is lost. Leaves the level-0 window around (x, y) in the
+    /// scratch template.
+    fn track(&mut self, direction: Direction, x: f32, y: f32) -> Option<(f32, f32)> {
         let (from, to) = match direction {
             Direction::Forward => (&self.reference, &self.current),
             Direction::Backward => (&self.current, &self.reference),
@@ -579,17 +666,16 @@ impl KltTracker {
         let scratch = &mut self.patch;
         let (mut gx, mut gy) = (0f32, 0f32);
         for level in (0..self.sizes.len()).rev() {
-            let (lw, lh) = self.sizes[level];
+            let (source, target) = (&from.levels[level], &to.levels[level]);
+            let (lw, lh) = (target.width, target.height);
             let scale = 1.0 / (1u32 << level) as f32;
             let (px, py) = (x * scale, y * scale);
             sample_patch(
-                &from.levels[level],
-                lw,
-                lh,
+                source,
                 px - half - 1.0,
                 py - half - 1.0,
                 win + 2,
-                win + 2,
+                scratch.extended_stride,
                 &mut scratch.extended,
             );
             let (a, b, c) = scharr_template(scratch, win);
@@ -600,6 +686,10 @@ impl KltTracker {
                 return None;
             }
             let (mut vx, mut vy) = (0f32, 0f32);
+            // The mismatch of the interpolated window blends those of the windows at the four
+            // whole pixels around it; they are kept, as the next iterations mostly land on the
+            // same pixels.
+            let mut known = PixelMismatches::default();
             for _ in 0..self.config.max_iterations {
                 let (qx, qy) = (px + gx + vx, py + gy + vy);
                 let inside = qx >= -half
@@ -609,15 +699,24 @@ impl KltTracker {
                 if !inside {
                     return None;
                 }
-                let (bx, by) = mismatch_at(
-                    &to.levels[level],
-                    lw,
-                    lh,
-                    qx - half,
-                    qy - half,
-                    win,
-                    scratch,
-                );
+                let (weights, ix, iy) = bilinear_weights(qx - half, qy - half);
+                let (mut bx, mut by) = (0f32, 0f32);
+                for (weight, at) in
+                    weights
+                        .iter()
+                        .zip([(ix, iy), (ix + 1, iy), (ix, iy + 1), (ix + 1, iy + 1)])
+                {
+                    let [sx, sy] = match known.get(at) {
+                        Some(sums) => sums,
+                        None => {
+                            let sums = pixel_mismatch(target, at.0, at.1, win, scratch);
+                            known.insert(at, sums);
+                            sums
+                        }
+                    };
+                    bx += weight * sx;
+                    by += weight * sy;
+                }
                 let ex = (c * bx - b * by) / det;
                 let ey = (a * by - b * bx) / det;
                 if !(ex.is_finite() && ey.is_finite()) {
@@ -642,22 +741,24 @@ impl KltTracker {
             && ty >= 0.0
             && tx <= (self.width - 1) as f32
             && ty <= (self.height - 1) as f32;
-        if !inside {
-            return None;
-        }
-        let (w0, h0) = self.sizes[0];
+        inside.then_some((tx, ty))
+    }
+
+    /// Normalised cross-correlation of the reference window of the last forward track (the
+    /// template it left) and the current image's window around (x, y).
+    fn forward_correlation(&mut self, x: f32, y: f32) -> f32 {
+        let win = self.config.window as usize;
+        let half = (win / 2) as f32;
+        let scratch = &mut self.patch;
         sample_patch(
-            &to.levels[0],
-            w0,
-            h0,
-            tx - half,
-            ty - half,
+            &self.current.levels[0],
+            x - half,
+            y - half,
             win,
             scratch.stride,
             &mut scratch.warped,
         );
-        let quality = correlation(&scratch.template, &scratch.warped, win, scratch.stride);
-        Some((tx, ty, quality))
+        correlation(&scratch.template, &scratch.warped, win, scratch.stride)
     }
 }
 
@@ -665,6 +766,36 @@ impl KltTracker {
 enum Direction {
     Forward,
     Backward,
+}
+
+/// Smaller eigenvalue of the symmetric 2 x 2 matrix [a b; b c].
+#[inline(always)]
+fn min_eigenvalue(a: f32, b: f32, c: f32) -> f32 {
+    let d = a - c;
+    0.5 * ((a + c) - (d * d + 4.0 * b * b).sqrt())
+}
+
+/// `kept[i]` = 1 where the centre view's value is at or above `threshold` and a local maximum:
+/// strictly above the neighbours before it in raster order, not below the ones after it, so
+/// exactly one pixel of a plateau survives. `views` are the 3 x 3 neighbours in raster order
+/// (the centre is the fifth), each as long as `kept`.
+fn local_maxima(views: [&[f32]; 9], threshold: f32, kept: &mut [u8]) {
+    let n = kept.len();
+    let [ul, uc, ur, ml, mc, mr, dl, dc, dr] = views.map(|v| &v[..n]);
+    for i in 0..n {
+        let v = mc[i];
+        // The response is finite (sums of products of finite pixels), so these are the plain
+        // negations of "below threshold or not above its neighbours".
+        kept[i] = ((v >= threshold)
+            & (v > ml[i])
+            & (v >= mr[i])
+            & (v > ul[i])
+            & (v > uc[i])
+            & (v > ur[i])
+            & (v >= dl[i])
+            & (v >= dc[i])
+            & (v >= dr[i])) as u8;
+    }
 }
 
 /// Whether a corner at (x, y) in grid cell (cx, cy) is at least `min_distance` from every corner
@@ -698,173 +829,154 @@ fn grid_accepts(
     true
 }
 
+/// The `LANES` values of `v` from `at` on.
+#[inline(always)]
+fn lanes_at(v: &[f32], at: usize) -> &[f32; LANES] {
+    v[at..at + LANES].try_into().expect("slice of LANES values")
+}
+
 /// Template, Scharr gradients and gradient-matrix entries (sum gx^2, gx gy, gy^2) from the
 /// extended patch.
 fn scharr_template(scratch: &mut LkScratch, win: usize) -> (f32, f32, f32) {
-    let stride = win + 2;
-    let out_stride = scratch.stride;
+    let (stride, extended_stride) = (scratch.stride, scratch.extended_stride);
     let e = &scratch.extended;
-    let (mut a, mut b, mut c) = (0f32, 0f32, 0f32);
+    let (mut a, mut b, mut c) = ([0f32; LANES], [0f32; LANES], [0f32; LANES]);
     for j in 0..win {
-        let r0 = &e[j * stride..(j + 1) * stride];
-        let r1 = &e[(j + 1) * stride..(j + 2) * stride];
-        let r2 = &e[(j + 2) * stride..(j + 3) * stride];
-        let t = &mut scratch.template[j * out_stride..][..win];
-        let ix = &mut scratch.grad_x[j * out_stride..][..win];
-        let iy = &mut scratch.grad_y[j * out_stride..][..win];
-        for i in 0..win {
-            let gx = (3.0 * (r0[i + 2] - r0[i])
-                + 10.0 * (r1[i + 2] - r1[i])
-                + 3.0 * (r2[i + 2] - r2[i]))
-                / 32.0;
-            let gy = (3.0 * (r2[i] - r0[i])
-                + 10.0 * (r2[i + 1] - r0[i + 1])
-                + 3.0 * (r2[i + 2] - r0[i + 2]))
-                / 32.0;
-            t[i] = r1[i + 1];
-            ix[i] = gx;
-            iy[i] = gy;
-            a += gx * gx;
-            b += gx * gy;
-            c += gy * gy;
+        let r0 = &e[j * extended_stride..][..stride + 2];
+        let r1 = &e[(j + 1) * extended_stride..][..stride + 2];
+        let r2 = &e[(j + 2) * extended_stride..][..stride + 2];
+        let row = j * stride..(j + 1) * stride;
+        // Whole lanes over the row; the mask clears the gradients of the padding columns.
+        for (k, ((t, ix), iy)) in scratch.template[row.clone()]
+            .chunks_exact_mut(LANES)
+            .zip(scratch.grad_x[row.clone()].chunks_exact_mut(LANES))
+            .zip(scratch.grad_y[row.clone()].chunks_exact_mut(LANES))
+            .enumerate()
+        {
+            let i = k * LANES;
+            let (a0, b0, c0) = (lanes_at(r0, i), lanes_at(r0, i + 1), lanes_at(r0, i + 2));
+            let (a1, b1, c1) = (lanes_at(r1, i), lanes_at(r1, i + 1), lanes_at(r1, i + 2));
+            let (a2, b2, c2) = (lanes_at(r2, i), lanes_at(r2, i + 1), lanes_at(r2, i + 2));
+            // Into locals first: the compiler cannot tell the outputs from the inputs, and
+            // would otherwise keep every load after the previous lane's store (no vectors).
+            let mask = lanes_at(&scratch.in_window, i);
+            let (mut gx, mut gy) = ([0f32; LANES], [0f32; LANES]);
+            for l in 0..LANES {
+                gx[l] = mask[l]
+                    * ((3.0 * (c0[l] - a0[l]) + 10.0 * (c1[l] - a1[l]) + 3.0 * (c2[l] - a2[l]))
+                        / 32.0);
+                gy[l] = mask[l]
+                    * ((3.0 * (a2[l] - a0[l]) + 10.0 * (b2[l] - b0[l]) + 3.0 * (c2[l] - c0[l]))
+                        / 32.0);
+                a[l] += gx[l] * gx[l];
+                b[l] += gx[l] * gy[l];
+                c[l] += gy[l] * gy[l];
+            }
+            ix.copy_from_slice(&gx);
+            iy.copy_from_slice(&gy);
+            t.copy_from_slice(b1);
         }
     }
-    (a, b, c)
+    (a.iter().sum(), b.iter().sum(), c.iter().sum())
 }
 
-/// Bilinear samples of `image` (lw x lh) at (x0 + i, y0 + j), i, j < n, into `out` (n rows of
-/// `stride` values, the first n of each written). All samples share one sub-pixel fraction;
-/// outside the image the border pixels are repeated.
-#[allow(clippy::too_many_arguments)]
-fn sample_patch(
-    image: &[f32],
-    lw: usize,
-    lh: usize,
-    x0: f32,
-    y0: f32,
-    n: usize,
-    stride: usize,
-    out: &mut [f32],
-) {
-    let ((w00, w01, w10, w11), ix, iy) = bilinear_weights(x0, y0);
-    let out = &mut out[..n * stride];
-    if ix >= 0 && iy >= 0 && (ix as usize) + n < lw && (iy as usize) + n < lh {
-        let (ix, iy) = (ix as usize, iy as usize);
-        for j in 0..n {
-            let r0 = &image[(iy + j) * lw + ix..][..n + 1];
-            let r1 = &image[(iy + j + 1) * lw + ix..][..n + 1];
-            let o = &mut out[j * stride..][..n];
-            for i in 0..n {
-                o[i] = w00 * r0[i] + w01 * r0[i + 1] + w10 * r1[i] + w11 * r1[i + 1];
+/// Bilinear samples of `level` at (x0 + i, y0 + j), i < `cols`, j < `rows`, into `out` (rows of
+/// `cols` values; `cols` a multiple of [`LANES`]). All samples share one sub-pixel fraction;
+/// past the image edge they read the border, i.e. the edge pixels repeated.
+fn sample_patch(level: &Level, x0: f32, y0: f32, rows: usize, cols: usize, out: &mut [f32]) {
+    let ([w00, w01, w10, w11], ix, iy) = bilinear_weights(x0, y0);
+    let start = level.index(ix, iy);
+    for (j, o) in out[..rows * cols].chunks_exact_mut(cols).enumerate() {
+        let r0 = &level.data[start + j * level.stride..][..cols + 1];
+        let r1 = &level.data[start + (j + 1) * level.stride..][..cols + 1];
+        for (i, o) in (0..cols).step_by(LANES).zip(o.chunks_exact_mut(LANES)) {
+            let (a0, a1) = (lanes_at(r0, i), lanes_at(r0, i + 1));
+            let (b0, b1) = (lanes_at(r1, i), lanes_at(r1, i + 1));
+            // Into a local first (see `scharr_template`).
+            let mut v = [0f32; LANES];
+            for l in 0..LANES {
+                v[l] = w00 * a0[l] + w01 * a1[l] + w10 * b0[l] + w11 * b1[l];
             }
-        }
-    } else {
-        // Near the border: clamp the n + 1 columns and rows once, then the same blend.
-        let mut columns = [0usize; MAX_PATCH + 1];
-        let mut rows = [0usize; MAX_PATCH + 1];
-        for k in 0..=n {
-            columns[k] = ix.saturating_add(k as isize).clamp(0, lw as isize - 1) as usize;
-            rows[k] = iy.saturating_add(k as isize).clamp(0, lh as isize - 1) as usize * lw;
-        }
-        for j in 0..n {
-            let (r0, r1) = (rows[j], rows[j + 1]);
-            let o = &mut out[j * stride..][..n];
-            for i in 0..n {
-                let (c0, c1) = (columns[i], columns[i + 1]);
-                o[i] = w00 * image[r0 + c0]
-                    + w01 * image[r0 + c1]
-                    + w10 * image[r1 + c0]
-                    + w11 * image[r1 + c1];
-            }
+            o.copy_from_slice(&v);
         }
     }
 }
 
 /// Bilinear weights (w00, w01, w10, w11) and the integer corner of a patch starting at (x0, y0).
 #[inline(always)]
-fn bilinear_weights(x0: f32, y0: f32) -> ((f32, f32, f32, f32), isize, isize) {
+fn bilinear_weights(x0: f32, y0: f32) -> ([f32; 4], isize, isize) {
     let (fx0, fy0) = (x0.floor(), y0.floor());
     let (fx, fy) = (x0 - fx0, y0 - fy0);
     (
-        (
+        [
             (1.0 - fx) * (1.0 - fy),
             fx * (1.0 - fy),
             (1.0 - fx) * fy,
             fx * fy,
-        ),
+        ],
         fx0 as isize,
         fy0 as isize,
     )
 }
 
-/// [`mismatch`] of the patch of `image` (lw x lh) starting at (x0, y0). Where the window is
-/// inside the image the bilinear samples are blended on the fly into the same partial sums
-/// (same weights, same lanes, same order: the same sums as sampling into
-/// `warped` first, which is what happens near the border).
-fn mismatch_at(
-    image: &[f32],
-    lw: usize,
-    lh: usize,
-    x0: f32,
-    y0: f32,
+/// The image mismatch vector of a Lucas-Kanade iteration, the sums over the window of
+/// `(template - image) * grad_x` and `* grad_y`, for the window of `level` taken without
+/// interpolation with its top-left pixel at (ix, iy). The bilinear weights are linear in the
+/// samples and sum to one, so blending the four around a sub-pixel position with its weights
+/// gives the mismatch of the interpolated window. In [`LANES`] partial sums (the padding columns
+/// have zero gradient and add nothing).
+fn pixel_mismatch(
+    level: &Level,
+    ix: isize,
+    iy: isize,
     win: usize,
-    scratch: &mut LkScratch,
-) -> (f32, f32) {
+    scratch: &LkScratch,
+) -> [f32; 2] {
     let stride = scratch.stride;
-    let ((w00, w01, w10, w11), ix, iy) = bilinear_weights(x0, y0);
-    // The padding columns may run past the row end into the next row: they have zero gradient,
-    // so any finite pixel there adds nothing; only the slice must stay inside the image.
-    let fits = |ix: usize, iy: usize| (iy + win) * lw + ix + stride < image.len();
-    if ix >= 0 && iy >= 0 && (ix as usize) + win < lw && fits(ix as usize, iy as usize) {
-        let (ix, iy) = (ix as usize, iy as usize);
-        let (mut sx, mut sy) = ([0f32; LANES], [0f32; LANES]);
-        for j in 0..win {
-            let r0 = &image[(iy + j) * lw + ix..][..stride + 1];
-            let r1 = &image[(iy + j + 1) * lw + ix..][..stride + 1];
-            fn lanes(v: &[f32]) -> std::slice::ChunksExact<'_, f32> {
-                v.chunks_exact(LANES)
-            }
-            let row = j * stride..(j + 1) * stride;
-            // Whole-lane chunks of the two rows, shifted by 0 and 1, and of the template: plain
-            // vector loads.
-            for (((((a0, a1), b0), b1), (t, gx)), gy) in lanes(&r0[..stride])
-                .zip(lanes(&r0[1..]))
-                .zip(lanes(&r1[..stride]))
-                .zip(lanes(&r1[1..]))
-                .zip(lanes(&scratch.template[row.clone()]).zip(lanes(&scratch.grad_x[row.clone()])))
-                .zip(lanes(&scratch.grad_y[row]))
-            {
-                for l in 0..LANES {
-                    let v = w00 * a0[l] + w01 * a1[l] + w10 * b0[l] + w11 * b1[l];
-                    let e = t[l] - v;
-                    sx[l] += e * gx[l];
-                    sy[l] += e * gy[l];
-                }
+    let start = level.index(ix, iy);
+    let (mut sx, mut sy) = ([0f32; LANES], [0f32; LANES]);
+    for j in 0..win {
+        let image = &level.data[start + j * level.stride..][..stride];
+        let row = j * stride..(j + 1) * stride;
+        for (((v, t), gx), gy) in image
+            .chunks_exact(LANES)
+            .zip(scratch.template[row.clone()].chunks_exact(LANES))
+            .zip(scratch.grad_x[row.clone()].chunks_exact(LANES))
+            .zip(scratch.grad_y[row].chunks_exact(LANES))
+        {
+            for l in 0..LANES {
+                let e = t[l] - v[l];
+                sx[l] += e * gx[l];
+                sy[l] += e * gy[l];
             }
         }
-        return (sx.iter().sum(), sy.iter().sum());
     }
-    sample_patch(image, lw, lh, x0, y0, win, stride, &mut scratch.warped);
-    mismatch(scratch)
+    [sx.iter().sum(), sy.iter().sum()]
 }
 
-/// The image mismatch vector of one Lucas-Kanade iteration: the sums over the window of
-/// `(template - warped) * grad_x` and `* grad_y`, as [`LANES`] partial sums (the padding columns
-/// have zero gradient and add nothing).
-fn mismatch(scratch: &LkScratch) -> (f32, f32) {
-    let (mut sx, mut sy) = ([0f32; LANES], [0f32; LANES]);
-    for (((t, w), gx), gy) in (scratch.template.chunks_exact(LANES))
-        .zip(scratch.warped.chunks_exact(LANES))
-        .zip(scratch.grad_x.chunks_exact(LANES))
-        .zip(scratch.grad_y.chunks_exact(LANES))
-    {
-        for l in 0..LANES {
-            let e = t[l] - w[l];
-            sx[l] += e * gx[l];
-            sy[l] += e * gy[l];
-        }
+/// [`pixel_mismatch`] of the last whole-pixel positions of one level's iterations.
+#[derive(Debug, Default)]
+struct PixelMismatches {
+    at: [(isize, isize); 8],
+    sums: [[f32; 2]; 8],
+    len: usize,
+    /// Slot of the next new entry (the oldest one goes).
+    next: usize,
+}
+
+impl PixelMismatches {
+    fn get(&self, at: (isize, isize)) -> Option<[f32; 2]> {
+        (0..self.len)
+            .find(|&k| self.at[k] == at)
+            .map(|k| self.sums[k])
     }
-    (sx.iter().sum(), sy.iter().sum())
+
+    fn insert(&mut self, at: (isize, isize), sums: [f32; 2]) {
+        self.at[self.next] = at;
+        self.sums[self.next] = sums;
+        self.next = (self.next + 1) % self.at.len();
+        self.len = (self.len + 1).min(self.at.len());
+    }
 }
 
 /// Zero-mean normalised cross-correlation of two `win x win` patches stored with row `stride`
@@ -892,63 +1004,60 @@ fn correlation(a: &[f32], b: &[f32], win: usize, stride: usize) -> f32 {
 
 /// Level 0 scaled to an 8-bit range, then each level from the one below with the 5-tap binomial
 /// kernel (1 4 6 4 1) / 16 in both directions, border pixels repeated, even pixels kept.
-fn build_pyramid(
-    pyramid: &mut Pyramid,
-    sizes: &[(usize, usize)],
-    image: &GrayImage,
-    scratch: &mut [f32],
-) {
+fn build_pyramid(pyramid: &mut Pyramid, image: &GrayImage, scratch: &mut [f32]) {
     let scale = 255.0 / image.bit_depth().max_value() as f32;
-    for (out, &v) in pyramid.levels[0].iter_mut().zip(image.pixels()) {
-        *out = v as f32 * scale;
+    let first = &mut pyramid.levels[0];
+    for (y, row) in image.pixels().chunks_exact(image.width()).enumerate() {
+        for (out, &v) in first.row_mut(y).iter_mut().zip(row) {
+            *out = v as f32 * scale;
+        }
     }
-    for level in 1..sizes.len() {
-        let (w, h) = sizes[level - 1];
-        let (w2, h2) = sizes[level];
+    first.fill_border();
+    for level in 1..pyramid.levels.len() {
         let (lower, upper) = pyramid.levels.split_at_mut(level);
-        pyr_down(&lower[level - 1], w, h, &mut upper[0], w2, h2, scratch);
+        pyr_down(&lower[level - 1], &mut upper[0], scratch);
     }
 }
 
-fn pyr_down(
-    src: &[f32],
-    w: usize,
-    h: usize,
-    dst: &mut [f32],
-    w2: usize,
-    h2: usize,
-    tmp: &mut [f32],
-) {
-    // Vertical pass on full rows (contiguous), then the horizontal pass on half as many rows.
-    for j in 0..h2 {
-        let row = |k: isize| {
-            let y = (2 * j as isize + k).clamp(0, h as isize - 1) as usize;
-            &src[y * w..(y + 1) * w]
-        };
+/// `dst` (half the size of `src`, rounded up) from `src` with the binomial kernel; `tmp` holds
+/// `dst.height` rows of `src.stride` values. Both borders must be at least 2 pixels.
+fn pyr_down(src: &Level, dst: &mut Level, tmp: &mut [f32]) {
+    let stride = src.stride;
+    let left = -(src.pad as isize);
+    // Vertical pass on whole stored rows (contiguous; the border holds the repeated edge), then
+    // the horizontal pass on half as many rows.
+    for (j, out) in tmp[..dst.height * stride]
+        .chunks_exact_mut(stride)
+        .enumerate()
+    {
+        let row = |k: isize| &src.data[src.index(left, 2 * j as isize + k)..][..stride];
         let (a, b, c, d, e) = (row(-2), row(-1), row(0), row(1), row(2));
-        let out = &mut tmp[j * w..(j + 1) * w];
-        for i in 0..w {
+        for i in 0..stride {
             out[i] = a[i] + 4.0 * (b[i] + d[i]) + 6.0 * c[i] + e[i];
         }
     }
-    for j in 0..h2 {
-        let row = &tmp[j * w..(j + 1) * w];
-        let out = &mut dst[j * w2..(j + 1) * w2];
-        let at = |x: isize| row[x.clamp(0, w as isize - 1) as usize];
-        // Interior outputs (all five taps inside the row) in one branch-free loop; the few at
-        // either end with the border repeated.
-        let interior = 1.min(w2)..((w - 1) / 2).clamp(1.min(w2), w2);
-        for (i, o) in out[interior.clone()].iter_mut().enumerate() {
-            let k = 2 * (i + interior.start);
-            let sum = row[k - 2] + 4.0 * (row[k - 1] + row[k + 1]) + 6.0 * row[k] + row[k + 2];
-            *o = sum / 256.0;
+    let sum = |row: &[f32], k: usize| {
+        (row[k - 2] + 4.0 * (row[k - 1] + row[k + 1]) + 6.0 * row[k] + row[k + 2]) / 256.0
+    };
+    for j in 0..dst.height {
+        // Columns -2 ..= 2 * width of the source row, so output i is centred on index 2 i + 2.
+        let row = &tmp[j * stride + src.pad - 2..][..2 * dst.width + 3];
+        let out = dst.row_mut(j);
+        let whole = out.len() / LANES * LANES;
+        // Whole lanes into a local first (see `scharr_template`), then the rest.
+        for (c, o) in out[..whole].chunks_exact_mut(LANES).enumerate() {
+            let row = &row[2 * c * LANES..][..2 * LANES + 3];
+            let mut v = [0f32; LANES];
+            for (l, v) in v.iter_mut().enumerate() {
+                *v = sum(row, 2 * l + 2);
+            }
+            o.copy_from_slice(&v);
         }
-        for i in (0..interior.start).chain(interior.end..w2) {
-            let x = 2 * i as isize;
-            let sum = at(x - 2) + 4.0 * (at(x - 1) + at(x + 1)) + 6.0 * at(x) + at(x + 2);
-            out[i] = sum / 256.0;
+        for (i, o) in out.iter_mut().enumerate().skip(whole) {
+            *o = sum(row, 2 * i + 2);
         }
     }
+    dst.fill_border();
 }
 
 /// Distance from the border inside which no corner is taken (the structure-tensor block must fit
@@ -1046,9 +1155,17 @@ mod tests {
         ] {
             let src: Vec<f32> = (0..w * h).map(|_| rng.gen_range(0.0f32..255.0)).collect();
             let (w2, h2) = (w.div_ceil(2), h.div_ceil(2));
-            let mut dst = vec![f32::NAN; w2 * h2];
-            let mut tmp = vec![0.0; w * h2];
-            pyr_down(&src, w, h, &mut dst, w2, h2, &mut tmp);
+            // The narrowest border the reduction takes.
+            let mut level = Level::new(w, h, 2);
+            for (y, row) in src.chunks_exact(w).enumerate() {
+                level.row_mut(y).copy_from_slice(row);
+            }
+            level.fill_border();
+            let mut reduced = Level::new(w2, h2, 2);
+            reduced.data.fill(f32::NAN);
+            let mut tmp = vec![0.0; level.stride * h2];
+            pyr_down(&level, &mut reduced, &mut tmp);
+            let dst: Vec<f32> = (0..h2).flat_map(|y| reduced.row(y).to_vec()).collect();
             for (k, (&fast, &slow)) in dst.iter().zip(&naive_pyr_down(&src, w, h)).enumerate() {
                 // Only float rounding separates the separable f32 filter from the f64 sum.
                 assert!(
