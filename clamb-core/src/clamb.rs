@@ -30,7 +30,7 @@ use crate::correlate::{CorrelationEngine, SearchWindow};
 use crate::distortion::BrownConrady;
 use crate::geometry::Vec3;
 use crate::image::GrayImage;
-use crate::limb::{LimbFitter, LimbSearch, LimbShape};
+use crate::limb::{CuspLocator, LimbFitter, LimbSearch, LimbShape};
 use crate::peak::best_radius;
 use crate::preprocess::{
     OPENING_SCRATCH_ROWS, bad_pixel_replacements, bin_into, calibrate_bin_into, open3x3,
@@ -187,6 +187,7 @@ pub struct Clamb {
     radii: Vec<f64>,
     scores: Vec<f64>,
     limb: LimbFitter,
+    cusps: CuspLocator,
     distortion: BrownConrady,
     focal_length: f64,
 }
@@ -291,6 +292,7 @@ impl Clamb {
             radii: vec![0.0; count],
             scores: vec![0.0; count],
             limb: LimbFitter::new(1440),
+            cusps: CuspLocator::new(work_width.max(work_height)),
             distortion: BrownConrady::new(config.camera.distortion, focal_length, principal),
             focal_length,
             config: config.clone(),
@@ -497,6 +499,22 @@ impl Clamb {
                     y = fit.y;
                     radius = fit.semi_major * body.mean_diameter_m / body.equatorial_diameter_m;
                     range = f_work * 0.5 * body.equatorial_diameter_m / fit.semi_major;
+                    // The ellipse's across-sun centre is its weak coordinate; the cusps fix it.
+                    if matches!(shape, LimbShape::Ellipse { .. })
+                        && let Some(offset) = self.cusps.across_offset(
+                            &self.work,
+                            self.work_width,
+                            self.work_height,
+                            (x, y),
+                            CUSP_REACH * fit.semi_major,
+                            (sun.x, sun.y),
+                            threshold,
+                        )
+                    {
+                        let norm = sun.x.hypot(sun.y);
+                        x -= offset * sun.y / norm;
+                        y += offset * sun.x / norm;
+                    }
                 }
                 None => flags |= flags::LIMB_FALLBACK,
             }
@@ -710,6 +728,11 @@ impl Clamb {
         }
     }
 }
+
+/// Lit pixels within this many semi-major axes of the limb-fit centre count for the cusps: the
+/// body's rough limb reaches a few per cent past the fitted ellipse, a second body farther out
+/// does not count.
+const CUSP_REACH: f64 = 1.1;
 
 /// The scan placements where a sphere centre can lie: the bright pixels' bounding box (working
 /// pixels, `[x min, x max, y min, y max]`) in scan pixels, widened by the slack of

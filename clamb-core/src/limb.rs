@@ -57,6 +57,108 @@ pub struct LimbSearch {
     pub bright_threshold: f32,
 }
 
+/// The centre across the sun direction from the cusps of the lit region.
+///
+/// Why: on a half-limb the ellipse fit trades its centre against its orientation and axis ratio,
+/// and on a rough body its across-sun centre wanders by a tenth of a radius. For an ellipsoid the
+/// limb and the terminator are both central sections, so the two cusps where they meet are
+/// symmetric about the centre at any phase: the midpoint of the lit region's extremes across the
+/// sun direction is the centre's across-sun coordinate, whatever the shape's orientation. The
+/// extremes are robust quantiles (a fixed small fraction of the lit pixels at each end), so a few
+/// pixels of roughness or noise at one tip do not move them.
+#[derive(Debug)]
+pub struct CuspLocator {
+    /// Lit-pixel counts per 1 px bin of across-sun offset, `-reach ..= reach`.
+    histogram: Vec<u32>,
+}
+
+/// Fraction of the lit pixels taken as each cusp's tail.
+const CUSP_QUANTILE: f64 = 0.002;
+
+impl CuspLocator {
+    /// Buffers for offsets up to `max_reach` pixels.
+    pub fn new(max_reach: usize) -> Self {
+        Self {
+            histogram: vec![0; 2 * max_reach + 2],
+        }
+    }
+
+    /// The across-sun offset from `(x, y)` of the centre, from the bright pixels (`> threshold`)
+    /// of `img` (`w x h`) within `reach` of `(x, y)` (so that a second body farther away does
+    /// not count). `(sun_x, sun_y)` is the image-plane sun direction (not necessarily unit) and
+    /// the across-sun axis is `(-sun_y, sun_x)` normalised. `None` when the sun is too close to
+    /// the line of sight for the across direction to mean anything, or too few pixels are lit.
+    #[allow(clippy::too_many_arguments)]
+    pub fn across_offset(
+        &mut self,
+        img: &[f32],
+        w: usize,
+        h: usize,
+        (x, y): (f64, f64),
+        reach: f64,
+        (sun_x, sun_y): (f64, f64),
+        threshold: f32,
+    ) -> Option<f64> {
+        let norm = sun_x.hypot(sun_y);
+        // Below about 12 deg phase the disc is lit all round and the limb fit is well posed.
+        if norm < 0.2 || !(reach.is_finite() && reach > 1.0) {
+            return None;
+        }
+        let (ax, ay) = (-sun_y / norm, sun_x / norm);
+        let bins = ((reach.ceil() as usize) * 2 + 2).min(self.histogram.len());
+        let half = (bins / 2) as f64;
+        let histogram = &mut self.histogram[..bins];
+        histogram.fill(0);
+        let reach = reach.min(half - 1.0);
+        let (y0, y1) = (
+            (y - reach).floor().max(0.0),
+            (y + reach).ceil().min(h as f64 - 1.0),
+        );
+        let (x0, x1) = (
+            (x - reach).floor().max(0.0),
+            (x + reach).ceil().min(w as f64 - 1.0),
+        );
+        if y0 > y1 || x0 > x1 {
+            return None;
+        }
+        let mut lit = 0u32;
+        for py in y0 as usize..=y1 as usize {
+            let dy = py as f64 - y;
+            let (first, last) = (x0 as usize, x1 as usize);
+            for (px, &v) in (first..=last).zip(&img[py * w + first..=py * w + last]) {
+                let dx = px as f64 - x;
+                if v > threshold && dx * dx + dy * dy <= reach * reach {
+                    // Offsets lie in [-reach, reach] with reach < half, so the bin is in range.
+                    let bin = (dx * ax + dy * ay + half).floor() as usize;
+                    histogram[bin] += 1;
+                    lit += 1;
+                }
+            }
+        }
+        if lit < 20 {
+            return None;
+        }
+        let tail = CUSP_QUANTILE * lit as f64;
+        let low = quantile_offset(histogram.iter().copied(), tail)? - half;
+        let high = half - quantile_offset(histogram.iter().rev().copied(), tail)?;
+        Some(0.5 * (low + high))
+    }
+}
+
+/// The position (in bins from the start) where the running count of `bins` reaches `count`, with
+/// the pixels of a bin spread evenly over it.
+fn quantile_offset(bins: impl Iterator<Item = u32>, count: f64) -> Option<f64> {
+    let mut seen = 0.0;
+    for (i, n) in bins.enumerate() {
+        let n = n as f64;
+        if n > 0.0 && seen + n >= count {
+            return Some(i as f64 + (count - seen) / n);
+        }
+        seen += n;
+    }
+    None
+}
+
 /// Buffers for up to `max_rays` edge points; made once, reused per frame.
 #[derive(Debug)]
 pub struct LimbFitter {
@@ -704,6 +806,70 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn cusps_give_the_centre_across_the_sun_for_a_tilted_ellipse_lit_from_the_side() {
+        // An ellipsoid at 90 deg phase seen as an ellipse (semi-axes 60 and 40, major axis at 30
+        // deg), the sun from 20 deg in the image: the cusps are the silhouette points whose
+        // tangent is along the sun (the limb normal there is perpendicular to the sun), p and -p,
+        // and the terminator projects onto the chord between them; the lit part is the sun side
+        // of that chord, which is not perpendicular to the sun.
+        let (w, h, cx, cy) = (200, 180, 101.3, 88.6);
+        let (a, b, tilt) = (60.0f64, 40.0f64, 30f64.to_radians());
+        let sun = 20f64.to_radians();
+        let (ux, uy) = (sun.cos(), sun.sin());
+        // Support point of the ellipse in the across-sun direction: M M^T n / |M^T n|.
+        let (c, s) = (tilt.cos(), tilt.sin());
+        let (nx, ny) = (-uy, ux);
+        let (mx, my) = (a * (c * nx + s * ny), b * (-s * nx + c * ny)); // M^T n
+        let norm = mx.hypot(my);
+        let (px, py) = (
+            (c * a * mx - s * b * my) / norm,
+            (s * a * mx + c * b * my) / norm,
+        );
+        // Normal of the chord, towards the sun.
+        let (mut chord_x, mut chord_y) = (-py, px);
+        if chord_x * ux + chord_y * uy < 0.0 {
+            (chord_x, chord_y) = (-chord_x, -chord_y);
+        }
+        let mut img = vec![0.0f32; w * h];
+        for py in 0..h {
+            for px in 0..w {
+                // 4 x 4 supersampled coverage of the lit half.
+                let mut covered = 0;
+                for sy in 0..4 {
+                    for sx in 0..4 {
+                        let dx = px as f64 + (sx as f64 + 0.5) / 4.0 - 0.5 - cx;
+                        let dy = py as f64 + (sy as f64 + 0.5) / 4.0 - 0.5 - cy;
+                        let u = (dx * tilt.cos() + dy * tilt.sin()) / a;
+                        let v = (-dx * tilt.sin() + dy * tilt.cos()) / b;
+                        if u * u + v * v <= 1.0 && dx * chord_x + dy * chord_y >= 0.0 {
+                            covered += 1;
+                        }
+                    }
+                }
+                img[py * w + px] = 12.0 * covered as f32;
+            }
+        }
+        let mut cusps = CuspLocator::new(300);
+        // Start 6 px off across the sun and 9 px along it: only the across offset is measured.
+        let (ax, ay) = (-uy, ux);
+        let start = (cx + 6.0 * ax + 9.0 * ux, cy + 6.0 * ay + 9.0 * uy);
+        let offset = cusps
+            .across_offset(&img, w, h, start, 80.0, (0.9 * ux, 0.9 * uy), 50.0)
+            .unwrap();
+        assert!((offset + 6.0).abs() < 0.3, "offset {offset}");
+        // Sun along the line of sight: no across direction.
+        assert_eq!(
+            cusps.across_offset(&img, w, h, start, 80.0, (0.05, 0.0), 50.0),
+            None
+        );
+        // Nothing lit within reach.
+        assert_eq!(
+            cusps.across_offset(&img, w, h, (5.0, 5.0), 3.0, (ux, uy), 50.0),
+            None
+        );
     }
 
     #[test]
