@@ -9,8 +9,10 @@
 //! - **improved** (default): the same steps, but the radius scan and final correlation run on the
 //!   working image binned to fit a small FFT (`scan_fft_size`), and the result seeds a sub-pixel fit
 //!   of the sun-facing limb at the working resolution ([`crate::limb`]): a circle for a spherical
-//!   body, an ellipse for an oblate one, whose major axis is the equatorial diameter. Centre,
-//!   radius (major axis scaled by mean / equatorial diameter) and range come from that fit.
+//!   body, an ellipse for an oblate one, whose major axis is the equatorial diameter. Radius
+//!   (major axis scaled by mean / equatorial diameter) and range come from that fit, and so does
+//!   the centre, except that for the ellipse its across-sun coordinate comes from the cusps of
+//!   the lit region ([`crate::limb::CuspLocator`]).
 //!
 //! Without a sun vector the illumination is estimated from the lit region's moments: the lit
 //! region of a Lambert sphere has area `pi r^2 (1 + cos a) / 2` and a width across the sun
