@@ -696,23 +696,37 @@ impl Fitted {
 mod tests {
     use super::*;
 
-    /// A uniformly bright disc, anti-aliased by 8 x 8 supersampling.
-    fn disc(w: usize, h: usize, cx: f64, cy: f64, a: f64, b: f64) -> Vec<f32> {
+    /// 200 DN times the fraction of each pixel inside the region `inside(dx, dy)` (offsets from
+    /// `(cx, cy)`), by 8 x 8 supersampling.
+    fn coverage(
+        w: usize,
+        h: usize,
+        cx: f64,
+        cy: f64,
+        inside: impl Fn(f64, f64) -> bool,
+    ) -> Vec<f32> {
         let mut img = vec![0.0f32; w * h];
         for y in 0..h {
             for x in 0..w {
                 let mut hits = 0;
                 for sy in 0..8 {
                     for sx in 0..8 {
-                        let u = (x as f64 - 0.5 + (sx as f64 + 0.5) / 8.0 - cx) / a;
-                        let v = (y as f64 - 0.5 + (sy as f64 + 0.5) / 8.0 - cy) / b;
-                        hits += (u * u + v * v <= 1.0) as u32;
+                        let dx = x as f64 - 0.5 + (sx as f64 + 0.5) / 8.0 - cx;
+                        let dy = y as f64 - 0.5 + (sy as f64 + 0.5) / 8.0 - cy;
+                        hits += inside(dx, dy) as u32;
                     }
                 }
                 img[y * w + x] = 200.0 * hits as f32 / 64.0;
             }
         }
         img
+    }
+
+    /// A uniformly bright, axis-aligned elliptic disc.
+    fn disc(w: usize, h: usize, cx: f64, cy: f64, a: f64, b: f64) -> Vec<f32> {
+        coverage(w, h, cx, cy, |dx, dy| {
+            (dx / a).powi(2) + (dy / b).powi(2) <= 1.0
+        })
     }
 
     fn search(x: f64, y: f64, radius: f64) -> LimbSearch {
@@ -833,41 +847,27 @@ mod tests {
         if chord_x * ux + chord_y * uy < 0.0 {
             (chord_x, chord_y) = (-chord_x, -chord_y);
         }
-        let mut img = vec![0.0f32; w * h];
-        for py in 0..h {
-            for px in 0..w {
-                // 4 x 4 supersampled coverage of the lit half.
-                let mut covered = 0;
-                for sy in 0..4 {
-                    for sx in 0..4 {
-                        let dx = px as f64 + (sx as f64 + 0.5) / 4.0 - 0.5 - cx;
-                        let dy = py as f64 + (sy as f64 + 0.5) / 4.0 - 0.5 - cy;
-                        let u = (dx * tilt.cos() + dy * tilt.sin()) / a;
-                        let v = (-dx * tilt.sin() + dy * tilt.cos()) / b;
-                        if u * u + v * v <= 1.0 && dx * chord_x + dy * chord_y >= 0.0 {
-                            covered += 1;
-                        }
-                    }
-                }
-                img[py * w + px] = 12.0 * covered as f32;
-            }
-        }
+        let img = coverage(w, h, cx, cy, |dx, dy| {
+            let u = (dx * tilt.cos() + dy * tilt.sin()) / a;
+            let v = (-dx * tilt.sin() + dy * tilt.cos()) / b;
+            u * u + v * v <= 1.0 && dx * chord_x + dy * chord_y >= 0.0
+        });
         let mut cusps = CuspLocator::new(300);
         // Start 6 px off across the sun and 9 px along it: only the across offset is measured.
         let (ax, ay) = (-uy, ux);
         let start = (cx + 6.0 * ax + 9.0 * ux, cy + 6.0 * ay + 9.0 * uy);
         let offset = cusps
-            .across_offset(&img, w, h, start, 80.0, (0.9 * ux, 0.9 * uy), 50.0)
+            .across_offset(&img, w, h, start, 80.0, (0.9 * ux, 0.9 * uy), 100.0)
             .unwrap();
         assert!((offset + 6.0).abs() < 0.3, "offset {offset}");
         // Sun along the line of sight: no across direction.
         assert_eq!(
-            cusps.across_offset(&img, w, h, start, 80.0, (0.05, 0.0), 50.0),
+            cusps.across_offset(&img, w, h, start, 80.0, (0.05, 0.0), 100.0),
             None
         );
         // Nothing lit within reach.
         assert_eq!(
-            cusps.across_offset(&img, w, h, (5.0, 5.0), 3.0, (ux, uy), 50.0),
+            cusps.across_offset(&img, w, h, (5.0, 5.0), 3.0, (ux, uy), 100.0),
             None
         );
     }
