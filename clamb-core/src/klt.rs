@@ -214,15 +214,35 @@ impl Level {
 
     /// Repeats the edge pixels of the image into the border.
     fn fill_border(&mut self) {
-        let (w, h, pad, stride) = (self.width, self.height, self.pad, self.stride);
-        for row in self.data[pad * stride..(pad + h) * stride].chunks_exact_mut(stride) {
-            let (left, right) = (row[pad], row[pad + w - 1]);
-            row[..pad].fill(left);
-            row[pad + w..].fill(right);
+        for y in 0..self.height {
+            self.fill_row_border(y);
         }
+        self.fill_top_border();
+        self.fill_bottom_border();
+    }
+
+    /// Repeats the edge pixels of image row y into the border on its left and right.
+    fn fill_row_border(&mut self, y: usize) {
+        let (w, pad, stride) = (self.width, self.pad, self.stride);
+        let row = &mut self.data[(pad + y) * stride..][..stride];
+        let (left, right) = (row[pad], row[pad + w - 1]);
+        row[..pad].fill(left);
+        row[pad + w..].fill(right);
+    }
+
+    /// Copies the first stored row (its border included) into the border rows above it.
+    fn fill_top_border(&mut self) {
+        let (pad, stride) = (self.pad, self.stride);
         for y in 0..pad {
             self.data
                 .copy_within(pad * stride..(pad + 1) * stride, y * stride);
+        }
+    }
+
+    /// Copies the last stored row (its border included) into the border rows below it.
+    fn fill_bottom_border(&mut self) {
+        let (h, pad, stride) = (self.height, self.pad, self.stride);
+        for y in 0..pad {
             self.data.copy_within(
                 (pad + h - 1) * stride..(pad + h) * stride,
                 (pad + h + y) * stride,
@@ -256,7 +276,7 @@ pub struct KltTracker {
     sizes: Vec<(usize, usize)>,
     reference: Pyramid,
     current: Pyramid,
-    /// Horizontal pass of the pyramid filter.
+    /// One row of the pyramid filter's vertical pass.
     filter_scratch: Vec<f32>,
     /// Shi-Tomasi response of the last three rows of the reference image (row y in slot y % 3),
     /// zero outside the columns it is computed on.
@@ -333,7 +353,7 @@ impl KltTracker {
             height,
             reference: pyramid(),
             current: pyramid(),
-            filter_scratch: vec![0.0; (width + 2 * pad) * height.div_ceil(2)],
+            filter_scratch: vec![0.0; width + 2 * pad],
             response_rows: std::array::from_fn(|_| vec![0.0; width]),
             row_products: std::array::from_fn(|_| vec![0.0; width]),
             box_rows: (0..block)
@@ -508,8 +528,10 @@ impl KltTracker {
             let slot = &mut self.box_rows[y % block];
             for (sum, products) in slot.iter_mut().zip([&*pxx, &*pxy, &*pyy]) {
                 let sum = &mut sum[..m];
-                sum.copy_from_slice(&products[..m]);
-                for k in 1..block {
+                for ((sum, a), b) in sum.iter_mut().zip(&products[..m]).zip(&products[1..]) {
+                    *sum = a + b;
+                }
+                for k in 2..block {
                     let shifted = &products[k..k + m];
                     for i in 0..m {
                         sum[i] += shifted[i];
@@ -523,8 +545,11 @@ impl KltTracker {
             let centre = y - half;
             for c in 0..3 {
                 let v = &mut self.vertical[c][..m];
-                v.copy_from_slice(&self.box_rows[0][c][..m]);
-                for k in 1..block {
+                let (first, second) = (&self.box_rows[0][c][..m], &self.box_rows[1][c][..m]);
+                for ((v, a), b) in v.iter_mut().zip(first).zip(second) {
+                    *v = a + b;
+                }
+                for k in 2..block {
                     let row = &self.box_rows[k][c][..m];
                     for i in 0..m {
                         v[i] += row[i];
@@ -1003,61 +1028,91 @@ fn correlation(a: &[f32], b: &[f32], win: usize, stride: usize) -> f32 {
 }
 
 /// Level 0 scaled to an 8-bit range, then each level from the one below with the 5-tap binomial
-/// kernel (1 4 6 4 1) / 16 in both directions, border pixels repeated, even pixels kept.
+/// kernel (1 4 6 4 1) / 16 in both directions, border pixels repeated, even pixels kept. Level 1
+/// is reduced while level 0 is converted, as soon as the five rows of each of its rows exist, so
+/// they are read again while still in the cache.
 fn build_pyramid(pyramid: &mut Pyramid, image: &GrayImage, scratch: &mut [f32]) {
     let scale = 255.0 / image.bit_depth().max_value() as f32;
-    let first = &mut pyramid.levels[0];
-    for (y, row) in image.pixels().chunks_exact(image.width()).enumerate() {
-        for (out, &v) in first.row_mut(y).iter_mut().zip(row) {
-            *out = v as f32 * scale;
+    let (first, upper) = pyramid.levels.split_at_mut(1);
+    let first = &mut first[0];
+    let mut rows = image.pixels().chunks_exact(image.width());
+    let mut converted = 0;
+    let mut convert_up_to = |first: &mut Level, end: usize| {
+        for (y, row) in (converted..end).zip(rows.by_ref()) {
+            for (out, &v) in first.row_mut(y).iter_mut().zip(row) {
+                *out = v as f32 * scale;
+            }
+            first.fill_row_border(y);
+            if y == 0 {
+                first.fill_top_border();
+            }
+        }
+        converted = converted.max(end);
+    };
+    match upper.first_mut() {
+        Some(second) => {
+            for j in 0..second.height {
+                // Rows 2j - 2 ..= 2j + 2 of level 0, the ones past its last row from the border.
+                let end = (2 * j + 3).min(first.height);
+                convert_up_to(first, end);
+                if 2 * j + 2 >= first.height {
+                    first.fill_bottom_border();
+                }
+                pyr_down_row(first, second, j, scratch);
+            }
+            second.fill_border();
+        }
+        None => {
+            convert_up_to(first, first.height);
+            first.fill_bottom_border();
         }
     }
-    first.fill_border();
-    for level in 1..pyramid.levels.len() {
+    for level in 2..pyramid.levels.len() {
         let (lower, upper) = pyramid.levels.split_at_mut(level);
         pyr_down(&lower[level - 1], &mut upper[0], scratch);
     }
 }
 
-/// `dst` (half the size of `src`, rounded up) from `src` with the binomial kernel; `tmp` holds
-/// `dst.height` rows of `src.stride` values. Both borders must be at least 2 pixels.
+/// `dst` (half the size of `src`, rounded up) from `src` with the binomial kernel; `tmp` holds at
+/// least `src.stride` values. Both borders must be at least 2 pixels.
 fn pyr_down(src: &Level, dst: &mut Level, tmp: &mut [f32]) {
+    for j in 0..dst.height {
+        pyr_down_row(src, dst, j, tmp);
+    }
+    dst.fill_border();
+}
+
+/// Row j of `dst` from rows 2j - 2 ..= 2j + 2 of `src` (the border included; see [`pyr_down`]).
+fn pyr_down_row(src: &Level, dst: &mut Level, j: usize, tmp: &mut [f32]) {
     let stride = src.stride;
     let left = -(src.pad as isize);
     // Vertical pass on whole stored rows (contiguous; the border holds the repeated edge), then
-    // the horizontal pass on half as many rows.
-    for (j, out) in tmp[..dst.height * stride]
-        .chunks_exact_mut(stride)
-        .enumerate()
-    {
-        let row = |k: isize| &src.data[src.index(left, 2 * j as isize + k)..][..stride];
-        let (a, b, c, d, e) = (row(-2), row(-1), row(0), row(1), row(2));
-        for i in 0..stride {
-            out[i] = a[i] + 4.0 * (b[i] + d[i]) + 6.0 * c[i] + e[i];
-        }
+    // the horizontal pass.
+    let out = &mut tmp[..stride];
+    let row = |k: isize| &src.data[src.index(left, 2 * j as isize + k)..][..stride];
+    let (a, b, c, d, e) = (row(-2), row(-1), row(0), row(1), row(2));
+    for i in 0..stride {
+        out[i] = a[i] + 4.0 * (b[i] + d[i]) + 6.0 * c[i] + e[i];
     }
     let sum = |row: &[f32], k: usize| {
         (row[k - 2] + 4.0 * (row[k - 1] + row[k + 1]) + 6.0 * row[k] + row[k + 2]) / 256.0
     };
-    for j in 0..dst.height {
-        // Columns -2 ..= 2 * width of the source row, so output i is centred on index 2 i + 2.
-        let row = &tmp[j * stride + src.pad - 2..][..2 * dst.width + 3];
-        let out = dst.row_mut(j);
-        let whole = out.len() / LANES * LANES;
-        // Whole lanes into a local first (see `scharr_template`), then the rest.
-        for (c, o) in out[..whole].chunks_exact_mut(LANES).enumerate() {
-            let row = &row[2 * c * LANES..][..2 * LANES + 3];
-            let mut v = [0f32; LANES];
-            for (l, v) in v.iter_mut().enumerate() {
-                *v = sum(row, 2 * l + 2);
-            }
-            o.copy_from_slice(&v);
+    // Columns -2 ..= 2 * width of the source row, so output i is centred on index 2 i + 2.
+    let row = &tmp[src.pad - 2..][..2 * dst.width + 3];
+    let out = dst.row_mut(j);
+    let whole = out.len() / LANES * LANES;
+    // Whole lanes into a local first (see `scharr_template`), then the rest.
+    for (c, o) in out[..whole].chunks_exact_mut(LANES).enumerate() {
+        let row = &row[2 * c * LANES..][..2 * LANES + 3];
+        let mut v = [0f32; LANES];
+        for (l, v) in v.iter_mut().enumerate() {
+            *v = sum(row, 2 * l + 2);
         }
-        for (i, o) in out.iter_mut().enumerate().skip(whole) {
-            *o = sum(row, 2 * i + 2);
-        }
+        o.copy_from_slice(&v);
     }
-    dst.fill_border();
+    for (i, o) in out.iter_mut().enumerate().skip(whole) {
+        *o = sum(row, 2 * i + 2);
+    }
 }
 
 /// Distance from the border inside which no corner is taken (the structure-tensor block must fit
