@@ -16,7 +16,8 @@ pub enum LinkEvent {
     Down { link: LinkId, reason: DownReason },
     /// The active link (for unsolicited TM) changed.
     Switched { from: LinkId, to: LinkId },
-    /// A second client tried a busy link and was closed at once.
+    /// A second client tried a busy link and was closed (after a 100 ms grace for the link's
+    /// connection to end).
     BusyRefused { link: LinkId, peer: SocketAddr },
     /// A packet ended with EEP, or the link was lost in the middle of a packet (which a SpaceWire
     /// receiver also terminates with EEP): discarded.

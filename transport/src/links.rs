@@ -3,7 +3,9 @@
 //! handles the service uses (IPU ICD section 1).
 //!
 //! - A connection is the link in Run state; its end is link loss. A second client on a busy link is
-//!   closed at once ([`LinkEvent::BusyRefused`]).
+//!   closed ([`LinkEvent::BusyRefused`]) unless the link's connection ends within
+//!   [`RECONNECT_GRACE`]: a client that closes and reconnects at once must not lose the race with
+//!   the reader that has yet to see the close.
 //! - The reader decodes SSDTP2 frames ([`crate::frame`]), checks the ECSS-E-ST-50-53C header
 //!   ([`crate::ptp`]) and hands each CCSDS packet to the service on a bounded channel: a service that
 //!   is slow to take TCs slows the client down through TCP, it never grows a queue.
@@ -294,6 +296,33 @@ struct Context {
     tracker: TaskTracker,
 }
 
+/// How long a new client on a busy link waits for the link's connection to end before it is
+/// refused (see the module documentation).
+const RECONNECT_GRACE: std::time::Duration = std::time::Duration::from_millis(100);
+
+/// Connects `link` in the router, waiting up to [`RECONNECT_GRACE`] for a busy link to come free.
+/// Returns the connection's generation, or `None` if the link is still busy (or at shutdown).
+async fn connect_within_grace(
+    context: &Context,
+    link: LinkId,
+    events: &mut Vec<LinkEvent>,
+) -> Option<u64> {
+    const POLL: std::time::Duration = std::time::Duration::from_millis(5);
+    let deadline = tokio::time::Instant::now() + RECONNECT_GRACE;
+    loop {
+        if let Some(generation) = context.shared.router().connect(link, events) {
+            return Some(generation);
+        }
+        if tokio::time::Instant::now() >= deadline {
+            return None;
+        }
+        tokio::select! {
+            _ = context.shutdown.cancelled() => return None,
+            _ = tokio::time::sleep(POLL) => {}
+        }
+    }
+}
+
 async fn accept_loop(context: Context, link: LinkId, listener: TcpListener) {
     loop {
         let accepted = tokio::select! {
@@ -311,8 +340,7 @@ async fn accept_loop(context: Context, link: LinkId, listener: TcpListener) {
         };
         let shared = &context.shared;
         let mut events = Vec::new();
-        let generation = shared.router().connect(link, &mut events);
-        let Some(generation) = generation else {
+        let Some(generation) = connect_within_grace(&context, link, &mut events).await else {
             drop(stream);
             bump(&shared.cells(link).busy_refused);
             warn!(%link, %peer, "second client on a busy link refused");

@@ -261,6 +261,30 @@ async fn losing_the_active_link_fails_over_and_loses_no_queued_tm() {
 }
 
 #[tokio::test]
+async fn a_client_that_reconnects_at_once_after_closing_is_served() {
+    let mut ipu = Harness::default().await;
+    for round in 0..20u16 {
+        // No wait between the close and the next connect: the new client may reach the
+        // listener before the reader of the old connection has seen its end.
+        let mut client = SpwClient::connect(ipu.addrs.nominal, ClientConfig::default())
+            .await
+            .unwrap();
+        client.send_packet(&space_packet(round, 4)).await.unwrap();
+        assert_eq!(ipu.inbound().await.link, LinkId::Nominal, "round {round}");
+        drop(client);
+    }
+    assert_eq!(
+        ipu.channels
+            .status
+            .counters()
+            .port(LinkId::Nominal)
+            .busy_refused,
+        0
+    );
+    ipu.stop().await;
+}
+
+#[tokio::test]
 async fn second_client_on_a_busy_link_is_closed_and_counted() {
     let mut ipu = Harness::default().await;
     let mut first = ipu.connect(LinkId::Nominal).await;
