@@ -97,6 +97,11 @@ impl Harness {
             .expect("inbound channel open")
     }
 
+    /// The counters of one port now.
+    fn port(&self, link: LinkId) -> transport::PortCounters {
+        *self.channels.status.counters().port(link)
+    }
+
     fn send_tm(&self, route: Route, packet: Bytes) {
         self.channels.tm.send(route, packet).unwrap();
     }
@@ -249,14 +254,7 @@ async fn losing_the_active_link_fails_over_and_loses_no_queued_tm() {
     // The reconnected link is served again.
     nominal.send_packet(&space_packet(3, 4)).await.unwrap();
     assert_eq!(ipu.inbound().await.link, LinkId::Nominal);
-    assert_eq!(
-        ipu.channels
-            .status
-            .counters()
-            .port(LinkId::Nominal)
-            .connections,
-        2
-    );
+    assert_eq!(ipu.port(LinkId::Nominal).connections, 2);
     ipu.stop().await;
 }
 
@@ -273,14 +271,7 @@ async fn a_client_that_reconnects_at_once_after_closing_is_served() {
         assert_eq!(ipu.inbound().await.link, LinkId::Nominal, "round {round}");
         drop(client);
     }
-    assert_eq!(
-        ipu.channels
-            .status
-            .counters()
-            .port(LinkId::Nominal)
-            .busy_refused,
-        0
-    );
+    assert_eq!(ipu.port(LinkId::Nominal).busy_refused, 0);
     ipu.stop().await;
 }
 
@@ -306,14 +297,7 @@ async fn second_client_on_a_busy_link_is_closed_and_counted() {
     assert_eq!(ipu.inbound().await.link, LinkId::Nominal);
     ipu.send_tm(Route::ReplyTo(LinkId::Nominal), space_packet(2, 4));
     assert_eq!(tag_of(&recv_tm(&mut first).await), 2);
-    assert_eq!(
-        ipu.channels
-            .status
-            .counters()
-            .port(LinkId::Nominal)
-            .busy_refused,
-        1
-    );
+    assert_eq!(ipu.port(LinkId::Nominal).busy_refused, 1);
     ipu.stop().await;
 }
 
@@ -378,14 +362,7 @@ async fn framing_errors_close_only_their_link() {
         redundant.send_packet(&space_packet(9, 4)).await.unwrap();
         assert_eq!(ipu.inbound().await.link, LinkId::Redundant, "{name}");
     }
-    assert_eq!(
-        ipu.channels
-            .status
-            .counters()
-            .port(LinkId::Redundant)
-            .framing_errors,
-        0
-    );
+    assert_eq!(ipu.port(LinkId::Redundant).framing_errors, 0);
     ipu.stop().await;
 }
 
@@ -649,21 +626,9 @@ async fn stalled_active_link_hands_its_queue_to_the_partner() {
     let _silent = ipu.connect(LinkId::Nominal).await;
     let mut redundant = ipu.connect(LinkId::Redundant).await;
     // Keep the queue under the bound, so nothing may be dropped.
-    let sent = feed_until_stalled(&mut ipu, 16, |ipu| {
-        ipu.channels
-            .status
-            .counters()
-            .port(LinkId::Nominal)
-            .tm_queued
-            < 8
-    })
-    .await;
-    let written = ipu
-        .channels
-        .status
-        .counters()
-        .port(LinkId::Nominal)
-        .packets_out;
+    let sent =
+        feed_until_stalled(&mut ipu, 16, |ipu| ipu.port(LinkId::Nominal).tm_queued < 8).await;
+    let written = ipu.port(LinkId::Nominal).packets_out;
     // Everything not fully written on the lost link arrives on the partner, in order. The batch
     // cut mid-write may be sent again: the first tag received is at most the count written.
     let first = tag_of(&recv_tm(&mut redundant).await);
