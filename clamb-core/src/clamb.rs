@@ -503,7 +503,7 @@ impl Clamb {
                     range = f_work * 0.5 * body.equatorial_diameter_m / fit.semi_major;
                     // The ellipse's across-sun centre is its weak coordinate; the cusps fix it.
                     if matches!(shape, LimbShape::Ellipse { .. })
-                        && let Some(offset) = self.cusps.across_offset(
+                        && let Some((dx, dy)) = self.cusps.centre_shift(
                             &self.work,
                             self.work_width,
                             self.work_height,
@@ -513,9 +513,8 @@ impl Clamb {
                             threshold,
                         )
                     {
-                        let norm = sun.x.hypot(sun.y);
-                        x -= offset * sun.y / norm;
-                        y += offset * sun.x / norm;
+                        x += dx;
+                        y += dy;
                     }
                 }
                 None => flags |= flags::LIMB_FALLBACK,

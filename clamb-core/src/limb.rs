@@ -83,13 +83,14 @@ impl CuspLocator {
         }
     }
 
-    /// The across-sun offset from `(x, y)` of the centre, from the bright pixels (`> threshold`)
-    /// of `img` (`w x h`) within `reach` of `(x, y)` (so that a second body farther away does
-    /// not count). `(sun_x, sun_y)` is the image-plane sun direction (not necessarily unit) and
-    /// the across-sun axis is `(-sun_y, sun_x)` normalised. `None` when the sun is too close to
-    /// the line of sight for the across direction to mean anything, or too few pixels are lit.
+    /// The shift, across the sun direction, that moves `(x, y)` onto the cusps' midpoint, from
+    /// the bright pixels (`> threshold`) of `img` (`w x h`) within `reach` of `(x, y)` (so that a
+    /// second body farther away does not count). `(sun_x, sun_y)` is the image-plane sun
+    /// direction (not necessarily unit); the across-sun axis is `(-sun_y, sun_x)` normalised.
+    /// `None` when the sun is too close to the line of sight for the across direction to mean
+    /// anything, or too few pixels are lit.
     #[allow(clippy::too_many_arguments)]
-    pub fn across_offset(
+    pub fn centre_shift(
         &mut self,
         img: &[f32],
         w: usize,
@@ -98,7 +99,7 @@ impl CuspLocator {
         reach: f64,
         (sun_x, sun_y): (f64, f64),
         threshold: f32,
-    ) -> Option<f64> {
+    ) -> Option<(f64, f64)> {
         let norm = sun_x.hypot(sun_y);
         // Below about 12 deg phase the disc is lit all round and the limb fit is well posed.
         if norm < 0.2 || !(reach.is_finite() && reach > 1.0) {
@@ -141,7 +142,8 @@ impl CuspLocator {
         let tail = CUSP_QUANTILE * lit as f64;
         let low = quantile_offset(histogram.iter().copied(), tail)? - half;
         let high = half - quantile_offset(histogram.iter().rev().copied(), tail)?;
-        Some(0.5 * (low + high))
+        let offset = 0.5 * (low + high);
+        Some((offset * ax, offset * ay))
     }
 }
 
@@ -274,16 +276,23 @@ struct EllipseFrame {
 }
 
 impl EllipseFrame {
-    /// Sampson (first-order geometric) distance of `(px, py)` to the ellipse, in the same units.
-    fn distance(&self, px: f64, py: f64) -> f64 {
+    /// For `(px, py)`: the ellipse coordinates `(u, v)` (axes scaled to 1), the implicit value
+    /// `F = u^2 + v^2 - 1` and `|grad F|^2` in image coordinates (the (u, v) gradient scaled back
+    /// by the axes).
+    fn implicit_terms(&self, px: f64, py: f64) -> (f64, f64, f64, f64) {
         let (dx, dy) = (px - self.x, py - self.y);
         let u = (self.cos * dx + self.sin * dy) / self.a;
         let v = (-self.sin * dx + self.cos * dy) / self.b;
         let f = u * u + v * v - 1.0;
-        // |grad F| in image coordinates: the (u, v) gradient scaled back by the axes.
         let gu = 2.0 * u / self.a;
         let gv = 2.0 * v / self.b;
-        let g = (gu * gu + gv * gv).sqrt();
+        (u, v, f, gu * gu + gv * gv)
+    }
+
+    /// Sampson (first-order geometric) distance of `(px, py)` to the ellipse, in the same units.
+    fn distance(&self, px: f64, py: f64) -> f64 {
+        let (_, _, f, g2) = self.implicit_terms(px, py);
+        let g = g2.sqrt();
         if g > 0.0 { f / g } else { f64::INFINITY }
     }
 
@@ -291,12 +300,7 @@ impl EllipseFrame {
     /// of [`Ellipse::params`], analytically (the quotient rule on `d = F / |grad F|`).
     fn distance_and_gradient(&self, px: f64, py: f64) -> (f64, [f64; 5]) {
         let (a, b, q) = (self.a, self.b, self.q);
-        let (dx, dy) = (px - self.x, py - self.y);
-        let u = (self.cos * dx + self.sin * dy) / a;
-        let v = (-self.sin * dx + self.cos * dy) / b;
-        let f = u * u + v * v - 1.0;
-        let (gu, gv) = (2.0 * u / a, 2.0 * v / b);
-        let g2 = gu * gu + gv * gv;
+        let (u, v, f, g2) = self.implicit_terms(px, py);
         let g = g2.sqrt();
         if g <= 0.0 {
             return (f64::INFINITY, [0.0; 5]);
@@ -856,18 +860,20 @@ mod tests {
         // Start 6 px off across the sun and 9 px along it: only the across offset is measured.
         let (ax, ay) = (-uy, ux);
         let start = (cx + 6.0 * ax + 9.0 * ux, cy + 6.0 * ay + 9.0 * uy);
-        let offset = cusps
-            .across_offset(&img, w, h, start, 80.0, (0.9 * ux, 0.9 * uy), 100.0)
+        let (sx, sy) = cusps
+            .centre_shift(&img, w, h, start, 80.0, (0.9 * ux, 0.9 * uy), 100.0)
             .unwrap();
-        assert!((offset + 6.0).abs() < 0.3, "offset {offset}");
+        let (along, across) = (sx * ux + sy * uy, sx * ax + sy * ay);
+        assert!(along.abs() < 1e-12, "along {along}");
+        assert!((across + 6.0).abs() < 0.3, "across {across}");
         // Sun along the line of sight: no across direction.
         assert_eq!(
-            cusps.across_offset(&img, w, h, start, 80.0, (0.05, 0.0), 100.0),
+            cusps.centre_shift(&img, w, h, start, 80.0, (0.05, 0.0), 100.0),
             None
         );
         // Nothing lit within reach.
         assert_eq!(
-            cusps.across_offset(&img, w, h, (5.0, 5.0), 3.0, (ux, uy), 100.0),
+            cusps.centre_shift(&img, w, h, (5.0, 5.0), 3.0, (ux, uy), 100.0),
             None
         );
     }
