@@ -175,9 +175,10 @@ fn ring_window(ring: &[f32], width: usize, height: usize, y: usize) -> ([&[f32];
 }
 
 /// 3 x 3 grey opening (erosion, then dilation, each window clipped at the image border) in
-/// place (`img` must hold no NaN), in one streaming pass: each input row is read once, its separable erosion and then
-/// dilation go through 3-row rings in `scratch` (at least [`OPENING_SCRATCH_ROWS`] `* width`
-/// values), and opened row `y` is written back once input row `y + 2` has been read. The frame
+/// place (`img` must hold no NaN), in one streaming pass: each input row is read once, its
+/// separable erosion and then dilation go through 3-row rings in `scratch` (at least
+/// [`OPENING_SCRATCH_ROWS`] `* width` values), and opened row `y` is written back once input row
+/// `y + 2` has been read. The frame
 /// crosses the memory hierarchy twice instead of eight times (four separable passes in place).
 /// Panics if `scratch` is too short (a caller contract).
 pub fn open3x3(img: &mut [f32], width: usize, height: usize, scratch: &mut [f32]) {
