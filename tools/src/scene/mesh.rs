@@ -147,6 +147,16 @@ impl Mesh {
         }
     }
 
+    /// The mesh scaled by `k[0..3]` along the body axes (normals and centroid recomputed).
+    pub fn stretched(self, k: [f64; 3]) -> Self {
+        let vertices = self
+            .vertices
+            .into_iter()
+            .map(|v| Vec3::new(v.x * k[0], v.y * k[1], v.z * k[2]))
+            .collect();
+        Self::finish(vertices, self.triangles)
+    }
+
     /// Scales the mesh about its centroid (the origin).
     pub fn scale(&mut self, k: f64) {
         for v in &mut self.vertices {
@@ -224,6 +234,19 @@ mod tests {
         assert!(mesh.centroid().norm() < 1e-12);
         assert!((mesh.bounding_radius - 0.75f64.sqrt()).abs() < 1e-12);
         assert_eq!(mesh.extents(), [1.0, 1.0, 1.0]);
+    }
+
+    #[test]
+    fn stretching_scales_volume_and_extents_and_keeps_normals_outward() {
+        let cube = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n\
+                    f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n";
+        let mesh = Mesh::parse_obj(cube).unwrap().stretched([2.0, 3.0, 0.5]);
+        assert!((mesh.volume() - 3.0).abs() < 1e-12);
+        assert_eq!(mesh.extents(), [2.0, 3.0, 0.5]);
+        assert!(mesh.centroid().norm() < 1e-12);
+        for (v, n) in mesh.vertices.iter().zip(&mesh.normals) {
+            assert!(v.dot(*n) > 0.0, "{v:?} {n:?}");
+        }
     }
 
     #[test]

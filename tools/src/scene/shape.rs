@@ -2,7 +2,8 @@
 //! (Muinonen 1996; Muinonen & Lagerros 1998, A&A 333:753: `r = a exp(s - beta^2 / 2)`, `s` a sum
 //! of real spherical harmonics with variances `beta^2 c_l 4 pi / (2l + 1)`, `c_l ~ l^-nu`), with
 //! an equatorial ridge (Didymos' spinning top), and craters and boulders stamped with power-law
-//! size distributions. The result is scaled to a configured volume-equivalent radius and meshed.
+//! size distributions. The mesh is stretched along its axes to the configured extents' proportions
+//! and scaled to the configured volume-equivalent radius.
 
 use clamb_core::Vec3;
 use rand::{Rng, SeedableRng};
@@ -18,7 +19,8 @@ use super::mesh::{Mesh, direction};
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ShapeConfig {
-    /// Full extents of the base ellipsoid along x, y, z (z = spin pole), m.
+    /// Full extents along x, y, z (z = spin pole), m: those of the base ellipsoid, and the
+    /// proportions of the finished body's bounding box (its size comes from `mean_radius_m`).
     pub extents_m: [f64; 3],
     /// The volume-equivalent radius the final mesh is scaled to, m.
     pub mean_radius_m: f64,
@@ -26,7 +28,11 @@ pub struct ShapeConfig {
     pub grs_sigma: f64,
     /// Power-law index of the Legendre weights `c_l ~ l^-nu`.
     pub grs_nu: f64,
-    /// Highest spherical-harmonic degree.
+    /// Lowest and highest spherical-harmonic degree. Degree 2 is an ellipsoid's own: a body
+    /// whose base ellipsoid is its measured shape starts at 3, so that the roughening does not
+    /// turn the published axes into other ones.
+    #[serde(default = "grs_min_degree_irregular")]
+    pub grs_min_degree: usize,
     pub grs_max_degree: usize,
     /// Relative height of the equatorial ridge and its half-width in latitude (deg).
     pub ridge_height: f64,
@@ -51,10 +57,11 @@ impl ShapeConfig {
         Self {
             extents_m: [851.0, 849.0, 620.0],
             mean_radius_m: 382.5,
-            grs_sigma: 0.04,
+            grs_sigma: 0.02,
             grs_nu: 3.0,
+            grs_min_degree: 3,
             grs_max_degree: 16,
-            ridge_height: 0.03,
+            ridge_height: 0.02,
             ridge_width_deg: 14.0,
             craters: 80,
             crater_diameter_m: [15.0, 160.0],
@@ -74,6 +81,7 @@ impl ShapeConfig {
             mean_radius_m: 75.5,
             grs_sigma: 0.1,
             grs_nu: 3.0,
+            grs_min_degree: grs_min_degree_irregular(),
             grs_max_degree: 10,
             ridge_height: 0.0,
             ridge_width_deg: 10.0,
@@ -96,6 +104,7 @@ impl ShapeConfig {
             mean_radius_m: radius_m,
             grs_sigma: 0.0,
             grs_nu: 3.0,
+            grs_min_degree: 2,
             grs_max_degree: 2,
             ridge_height: 0.0,
             ridge_width_deg: 10.0,
@@ -121,8 +130,8 @@ impl ShapeConfig {
         if !(0.0..=1.0).contains(&self.grs_sigma) || !self.grs_nu.is_finite() {
             return bad("grs_sigma must be in 0..=1");
         }
-        if self.grs_max_degree > 64 {
-            return bad("grs_max_degree must be at most 64");
+        if self.grs_max_degree > 64 || !(2..=self.grs_max_degree).contains(&self.grs_min_degree) {
+            return bad("grs degrees need 2 <= grs_min_degree <= grs_max_degree <= 64");
         }
         if !(0.0..=0.5).contains(&self.ridge_height)
             || self.ridge_width_deg.is_nan()
@@ -185,11 +194,24 @@ impl ShapeConfig {
             let s = grs.row(theta, &pole_longitude)[0];
             radius_at(theta, 0.0, s, &features.near_colatitude(theta)).max(0.05 * c)
         });
-        let mut mesh = Mesh::from_radius_grid(&grid, rows, cols, poles);
+        let mesh = Mesh::from_radius_grid(&grid, rows, cols, poles);
+        // The ridge and the boulders stand out of the base ellipsoid by different amounts along
+        // the axes: restore the configured proportions, then the size.
+        let extents = mesh.extents();
+        let reference = self.extents_m[0];
+        let mut mesh = mesh.stretched(std::array::from_fn(|k| {
+            self.extents_m[k] / reference * extents[0] / extents[k]
+        }));
         let scale = self.mean_radius_m / mesh.volume_equivalent_radius();
         mesh.scale(scale);
         Ok(mesh)
     }
+}
+
+/// The lowest roughening degree of an irregular body (and of configurations written before the
+/// setting existed): degree 2 included.
+fn grs_min_degree_irregular() -> usize {
+    2
 }
 
 /// `sin(m phi)` and `cos(m phi)` for every order `m` up to the highest degree at `cols` equally
@@ -229,7 +251,7 @@ impl GaussianRandomSphere {
         let lmax = config.grs_max_degree;
         let weights: Vec<f64> = (0..=lmax)
             .map(|l| {
-                if l >= 2 {
+                if l >= config.grs_min_degree {
                     (l as f64).powf(-config.grs_nu)
                 } else {
                     0.0
@@ -239,7 +261,7 @@ impl GaussianRandomSphere {
         let total: f64 = weights.iter().sum();
         let mut cos = vec![vec![0.0; lmax + 1]; lmax + 1];
         let mut sin = vec![vec![0.0; lmax + 1]; lmax + 1];
-        for l in 2..=lmax {
+        for l in config.grs_min_degree..=lmax {
             let variance =
                 beta2 * weights[l] / total * 4.0 * std::f64::consts::PI / (2 * l + 1) as f64;
             let normal = Normal::new(0.0, variance.sqrt()).expect("finite variance");
@@ -477,8 +499,9 @@ mod tests {
         let (lo, hi) = r
             .iter()
             .fold((f64::MAX, 0.0f64), |(a, b), &v| (a.min(v), b.max(v)));
-        // The inscribed polyhedron is scaled up by a hair to keep the volume.
-        assert!(hi - lo < 1e-9 && (hi - 100.0).abs() < 0.05, "{lo} {hi}");
+        // The inscribed polyhedron is scaled up by a hair to keep the volume, and stretched by a
+        // few 1e-5 to equal extents (its poles are vertices, its equator falls between rows).
+        assert!(hi - lo < 5e-3 && (hi - 100.0).abs() < 0.05, "{lo} {hi}");
     }
 
     #[test]
@@ -488,9 +511,11 @@ mod tests {
         let mesh = config.build().unwrap();
         assert!((mesh.volume_equivalent_radius() - 382.5).abs() < 1e-6);
         assert!(mesh.centroid().norm() < 1e-6);
+        // The published proportions (851 x 849 x 620 m), whatever the roughening added.
         let [x, y, z] = mesh.extents();
-        assert!(z / x < 0.8 && z / y < 0.8, "{x} {y} {z}");
-        assert!((780.0..960.0).contains(&x) && (560.0..700.0).contains(&z));
+        assert!((x / y - 851.0 / 849.0).abs() < 1e-3, "{x} {y} {z}");
+        assert!((z / x - 620.0 / 851.0).abs() < 1e-3, "{x} {y} {z}");
+        assert!((840.0..900.0).contains(&x), "{x} {y} {z}");
     }
 
     #[test]
