@@ -148,6 +148,8 @@ pub enum ClambError {
     BodyNotFound,
     #[error("invalid sun vector ({x}, {y}, {z}): must be finite and non-zero")]
     InvalidSunVector { x: f64, y: f64, z: f64 },
+    #[error("invalid pole vector ({x}, {y}, {z}): must be finite and non-zero")]
+    InvalidPoleVector { x: f64, y: f64, z: f64 },
     #[error("cancelled")]
     Cancelled,
 }
@@ -162,6 +164,7 @@ impl ClambError {
             ClambError::InvalidSunVector { .. } => 4,
             ClambError::Cancelled => 5,
             ClambError::ImageSizeMismatch { .. } => 6,
+            ClambError::InvalidPoleVector { .. } => 7,
         }
     }
 }
@@ -318,6 +321,20 @@ impl Clamb {
         sun: Option<Vec3>,
         cancel: &CancelToken,
     ) -> Result<ClambReport, ClambError> {
+        self.process_with_pole(image, sun, None, cancel)
+    }
+
+    /// [`process`](Self::process), knowing also the target's spin pole in the camera frame
+    /// (not necessarily unit; its sign does not matter). For an oblate body the improved chain
+    /// then fits the silhouette that pole implies, sized by the cusps (see the module
+    /// documentation); the paper chain and a spherical body do not use it.
+    pub fn process_with_pole(
+        &mut self,
+        image: &GrayImage,
+        sun: Option<Vec3>,
+        pole: Option<Vec3>,
+        cancel: &CancelToken,
+    ) -> Result<ClambReport, ClambError> {
         let started = Instant::now();
         if image.width() != self.width || image.height() != self.height {
             return Err(ClambError::ImageSizeMismatch {
@@ -332,6 +349,14 @@ impl Clamb {
                 x: s.x,
                 y: s.y,
                 z: s.z,
+            })?),
+            None => None,
+        };
+        let pole = match pole {
+            Some(p) => Some(p.normalized().ok_or(ClambError::InvalidPoleVector {
+                x: p.x,
+                y: p.y,
+                z: p.z,
             })?),
             None => None,
         };
@@ -479,40 +504,61 @@ impl Clamb {
                 min_incidence: self.config.limb_min_incidence,
                 bright_threshold: threshold,
             };
-            let shape = if body.is_spherical() {
-                LimbShape::Circle
-            } else {
-                // An oblate spheroid of equatorial diameter D and mean (volume-equivalent)
-                // diameter d has polar / equatorial = (d / D)^3; its silhouette's axis ratio lies
-                // between that (equator-on) and 1 (pole-on).
-                LimbShape::Ellipse {
-                    min_axis_ratio: (body.mean_diameter_m / body.equatorial_diameter_m).powi(3),
-                }
+            // An oblate spheroid of equatorial diameter D and mean (volume-equivalent) diameter d
+            // has polar / equatorial = (d / D)^3; its silhouette's axis ratio lies between that
+            // (equator-on) and 1 (pole-on).
+            let polar_ratio = (body.mean_diameter_m / body.equatorial_diameter_m).powi(3);
+            let outline = pole.map(|p| Outline::of_spheroid(p, polar_ratio));
+            let shape = match outline {
+                _ if body.is_spherical() => LimbShape::Circle,
+                None => LimbShape::Ellipse {
+                    min_axis_ratio: polar_ratio,
+                },
+                Some(o) => LimbShape::Oriented {
+                    axis_ratio: o.axis_ratio,
+                    theta: o.theta,
+                    semi_major: None,
+                },
             };
-            match self.limb.fit(
+            let mut fit = self.limb.fit(
                 &self.work,
                 self.work_width,
                 self.work_height,
                 &search,
                 shape,
-            ) {
+            );
+            // The ellipse's across-sun centre is its weak coordinate; the cusps fix it.
+            let cusps = match fit {
+                Some(f) if !body.is_spherical() => self.cusps.locate(
+                    &self.work,
+                    self.work_width,
+                    self.work_height,
+                    (f.x, f.y),
+                    CUSP_REACH * f.semi_major,
+                    (sun.x, sun.y),
+                    threshold,
+                ),
+                _ => None,
+            };
+            // With the pole the outline is known but for its size, and the cusps are its
+            // extremes across the sun: their half-width gives the size more steadily than the
+            // curvature of a rough half-limb does, and the limb then gives the centre.
+            if let (Some(o), Some(c)) = (outline, cusps) {
+                let sized = LimbShape::Oriented {
+                    axis_ratio: o.axis_ratio,
+                    theta: o.theta,
+                    semi_major: Some(o.semi_major_for(c.half_width, c.axis)),
+                };
+                fit = self.limb.refit(&search, sized).or(fit);
+            }
+            match fit {
                 Some(fit) => {
                     x = fit.x;
                     y = fit.y;
                     radius = fit.semi_major * body.mean_diameter_m / body.equatorial_diameter_m;
                     range = f_work * 0.5 * body.equatorial_diameter_m / fit.semi_major;
-                    // The ellipse's across-sun centre is its weak coordinate; the cusps fix it.
-                    if matches!(shape, LimbShape::Ellipse { .. })
-                        && let Some((dx, dy)) = self.cusps.centre_shift(
-                            &self.work,
-                            self.work_width,
-                            self.work_height,
-                            (x, y),
-                            CUSP_REACH * fit.semi_major,
-                            (sun.x, sun.y),
-                            threshold,
-                        )
-                    {
+                    if let Some(c) = cusps {
+                        let (dx, dy) = c.shift_from(x, y);
                         x += dx;
                         y += dy;
                     }
@@ -730,6 +776,38 @@ impl Clamb {
     }
 }
 
+/// The silhouette of an oblate spheroid (polar / equatorial axis ratio `polar_ratio`) whose spin
+/// pole is known in the camera frame, in units of its equatorial radius.
+#[derive(Debug, Clone, Copy)]
+struct Outline {
+    /// Minor / major axis ratio.
+    axis_ratio: f64,
+    /// Angle of the major axis from the image x axis, rad.
+    theta: f64,
+}
+
+impl Outline {
+    /// The silhouette is `I + (q^2 - 1) p p^T` restricted to the image plane (`p` the unit pole,
+    /// `q` the polar ratio): the major axis, the equatorial radius, lies across the projected
+    /// pole, and the minor axis along it is `sqrt(1 - (1 - q^2) |p_xy|^2)`.
+    fn of_spheroid(pole: Vec3, polar_ratio: f64) -> Self {
+        let tilt2 = (pole.x * pole.x + pole.y * pole.y).min(1.0);
+        Self {
+            axis_ratio: (1.0 - (1.0 - polar_ratio * polar_ratio) * tilt2).sqrt(),
+            theta: pole.y.atan2(pole.x) + std::f64::consts::FRAC_PI_2,
+        }
+    }
+
+    /// The semi-major axis of the silhouette whose support (half-width) along the unit `axis`
+    /// is `half_width`.
+    fn semi_major_for(&self, half_width: f64, (ax, ay): (f64, f64)) -> f64 {
+        let (sin, cos) = self.theta.sin_cos();
+        let along_major = ax * cos + ay * sin;
+        let along_minor = -ax * sin + ay * cos;
+        half_width / along_major.hypot(self.axis_ratio * along_minor)
+    }
+}
+
 /// Lit pixels within this many semi-major axes of the limb-fit centre count for the cusps: the
 /// body's rough limb reaches a few per cent past the fitted ellipse, a second body farther out
 /// does not count.
@@ -780,6 +858,11 @@ mod tests {
                 x: 0.0,
                 y: 0.0,
                 z: 0.0,
+            },
+            ClambError::InvalidPoleVector {
+                x: f64::NAN,
+                y: 0.0,
+                z: 1.0,
             },
             ClambError::Cancelled,
             ClambError::ImageSizeMismatch {

@@ -22,6 +22,13 @@ pub enum LimbShape {
     Ellipse {
         min_axis_ratio: f64,
     },
+    /// An ellipse of known axis ratio and major-axis angle (rad from the x axis), as an oblate
+    /// body of known pole outlines: the centre is fitted, and the semi-major axis unless given.
+    Oriented {
+        axis_ratio: f64,
+        theta: f64,
+        semi_major: Option<f64>,
+    },
 }
 
 /// Result of a limb fit, in the fitted image's pixels.
@@ -72,6 +79,27 @@ pub struct CuspLocator {
     histogram: Vec<u32>,
 }
 
+/// The cusps of the lit region, from [`CuspLocator::locate`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Cusps {
+    /// Unit across-sun axis `(-sun_y, sun_x)` normalised.
+    pub axis: (f64, f64),
+    /// A point on the line through the cusps' midpoint, along the sun direction.
+    pub midpoint: (f64, f64),
+    /// Half the distance between the cusps across the sun: the body outline's half-width in
+    /// that direction (its support function there, for an ellipsoid).
+    pub half_width: f64,
+}
+
+impl Cusps {
+    /// The shift, across the sun, that moves `(x, y)` onto the cusps' midpoint.
+    pub fn shift_from(&self, x: f64, y: f64) -> (f64, f64) {
+        let (ax, ay) = self.axis;
+        let t = (self.midpoint.0 - x) * ax + (self.midpoint.1 - y) * ay;
+        (t * ax, t * ay)
+    }
+}
+
 /// Fraction of the lit pixels taken as each cusp's tail.
 const CUSP_QUANTILE: f64 = 0.002;
 
@@ -83,14 +111,12 @@ impl CuspLocator {
         }
     }
 
-    /// The shift, across the sun direction, that moves `(x, y)` onto the cusps' midpoint, from
-    /// the bright pixels (`> threshold`) of `img` (`w x h`) within `reach` of `(x, y)` (so that a
-    /// second body farther away does not count). `(sun_x, sun_y)` is the image-plane sun
-    /// direction (not necessarily unit); the across-sun axis is `(-sun_y, sun_x)` normalised.
-    /// `None` when the sun is too close to the line of sight for the across direction to mean
-    /// anything, or too few pixels are lit.
+    /// The cusps of the bright pixels (`> threshold`) of `img` (`w x h`) within `reach` of
+    /// `(x, y)` (so that a second body farther away does not count). `(sun_x, sun_y)` is the
+    /// image-plane sun direction (not necessarily unit). `None` when the sun is too close to
+    /// the line of sight for the across direction to mean anything, or too few pixels are lit.
     #[allow(clippy::too_many_arguments)]
-    pub fn centre_shift(
+    pub fn locate(
         &mut self,
         img: &[f32],
         w: usize,
@@ -99,7 +125,7 @@ impl CuspLocator {
         reach: f64,
         (sun_x, sun_y): (f64, f64),
         threshold: f32,
-    ) -> Option<(f64, f64)> {
+    ) -> Option<Cusps> {
         let norm = sun_x.hypot(sun_y);
         // Below about 12 deg phase the disc is lit all round and the limb fit is well posed.
         if norm < 0.2 || !(reach.is_finite() && reach > 1.0) {
@@ -143,7 +169,11 @@ impl CuspLocator {
         let low = quantile_offset(histogram.iter().copied(), tail)? - half;
         let high = half - quantile_offset(histogram.iter().rev().copied(), tail)?;
         let offset = 0.5 * (low + high);
-        Some((offset * ax, offset * ay))
+        Some(Cusps {
+            axis: (ax, ay),
+            midpoint: (x + offset * ax, y + offset * ay),
+            half_width: 0.5 * (high - low),
+        })
     }
 }
 
@@ -410,6 +440,16 @@ impl LimbFitter {
                     .push((search.x + rho * cos, search.y + rho * sin));
             }
         }
+        self.fit_points(search, shape)
+    }
+
+    /// Fits `shape` again to the edge points of the last [`fit`](Self::fit) (same search).
+    pub fn refit(&mut self, search: &LimbSearch, shape: LimbShape) -> Option<LimbFit> {
+        self.fit_points(search, shape)
+    }
+
+    /// Fits `shape` to the edge points found, rejecting outliers.
+    fn fit_points(&mut self, search: &LimbSearch, shape: LimbShape) -> Option<LimbFit> {
         let found = self.points.len();
         if found < MIN_POINTS {
             return None;
@@ -421,6 +461,11 @@ impl LimbFitter {
             let fit = match shape {
                 LimbShape::Circle => self.fit_circle(search),
                 LimbShape::Ellipse { min_axis_ratio } => self.fit_ellipse(search, min_axis_ratio),
+                LimbShape::Oriented {
+                    axis_ratio,
+                    theta,
+                    semi_major,
+                } => self.fit_oriented(search, axis_ratio, theta, semi_major),
             }?;
             // Residuals and a 3-MAD rejection.
             self.residuals.clear();
@@ -549,7 +594,7 @@ impl LimbFitter {
                 q: q0,
                 theta,
             };
-            if let Some(fit) = self.levenberg_marquardt(s, start, min_ratio)
+            if let Some(fit) = self.levenberg_marquardt(s, start, min_ratio, [true; 5])
                 && best.is_none_or(|(cost, _)| fit.0 < cost)
             {
                 best = Some(fit);
@@ -580,6 +625,35 @@ impl LimbFitter {
         Some(Fitted::Ellipse(ellipse))
     }
 
+    /// Levenberg-Marquardt fit of the centre (and the semi-major axis unless given) of an
+    /// ellipse of fixed axis ratio and orientation, started from the circle fit's centre.
+    fn fit_oriented(
+        &self,
+        s: &LimbSearch,
+        axis_ratio: f64,
+        theta: f64,
+        semi_major: Option<f64>,
+    ) -> Option<Fitted> {
+        let Fitted::Circle { x, y, r } = self.fit_circle(s)? else {
+            return None;
+        };
+        let start = Ellipse {
+            x: (x - s.x) / s.radius,
+            y: (y - s.y) / s.radius,
+            a: semi_major.unwrap_or(r) / s.radius,
+            q: axis_ratio,
+            theta,
+        };
+        let free = [true, true, semi_major.is_none(), false, false];
+        let (_, e) = self.levenberg_marquardt(s, start, axis_ratio, free)?;
+        Some(Fitted::Ellipse(Ellipse {
+            x: s.x + e.x * s.radius,
+            y: s.y + e.y * s.radius,
+            a: e.a * s.radius,
+            ..e
+        }))
+    }
+
     /// Sum of squared distances of the active points (normalised coordinates) to `e`.
     fn ellipse_cost(&self, s: &LimbSearch, e: &Ellipse) -> f64 {
         let e = e.frame();
@@ -594,13 +668,15 @@ impl LimbFitter {
             .sum()
     }
 
-    /// Levenberg-Marquardt with the analytic Jacobian; returns the final cost and fit.
+    /// Levenberg-Marquardt with the analytic Jacobian over the parameters marked `free` (the
+    /// others keep their start values); returns the final cost and fit.
     #[allow(clippy::needless_range_loop)]
     fn levenberg_marquardt(
         &self,
         s: &LimbSearch,
         start: Ellipse,
         min_ratio: f64,
+        free: [bool; 5],
     ) -> Option<(f64, Ellipse)> {
         let clamp = |mut p: [f64; 5]| {
             p[2] = p[2].max(1e-3);
@@ -623,6 +699,14 @@ impl LimbFitter {
                     }
                     m[i][5] -= jac[i] * d;
                 }
+            }
+            for k in (0..5).filter(|&k| !free[k]) {
+                for i in 0..5 {
+                    m[i][k] = 0.0;
+                    m[k][i] = 0.0;
+                }
+                m[k][k] = 1.0;
+                m[k][5] = 0.0;
             }
             let mut improved = false;
             while lambda < 1e8 {
@@ -797,6 +881,42 @@ mod tests {
     }
 
     #[test]
+    fn oriented_fit_recovers_the_centre_with_or_without_the_semi_major_axis() {
+        // A tilted ellipse (semi-axes 60 and 45, major axis at 25 deg), its sun-facing limb.
+        let (w, h, cx, cy) = (200, 180, 97.4, 91.7);
+        let (a, b, tilt) = (60.0f64, 45.0f64, 25f64.to_radians());
+        let img = coverage(w, h, cx, cy, |dx, dy| {
+            let u = (dx * tilt.cos() + dy * tilt.sin()) / a;
+            let v = (-dx * tilt.sin() + dy * tilt.cos()) / b;
+            u * u + v * v <= 1.0
+        });
+        let mut fitter = LimbFitter::new(1440);
+        for semi_major in [None, Some(60.0)] {
+            let fit = fitter
+                .fit(
+                    &img,
+                    w,
+                    h,
+                    &search(92.0, 95.0, 55.0),
+                    LimbShape::Oriented {
+                        axis_ratio: 0.75,
+                        theta: tilt,
+                        semi_major,
+                    },
+                )
+                .unwrap();
+            assert!(
+                (fit.x - cx).abs() < 0.1 && (fit.y - cy).abs() < 0.1,
+                "{semi_major:?}: {fit:?}"
+            );
+            assert!(
+                (fit.semi_major - 60.0).abs() < 0.1 && (fit.semi_minor - 45.0).abs() < 0.1,
+                "{semi_major:?}: {fit:?}"
+            );
+        }
+    }
+
+    #[test]
     fn analytic_jacobian_matches_central_differences() {
         let e = Ellipse {
             x: 0.1,
@@ -860,20 +980,28 @@ mod tests {
         // Start 6 px off across the sun and 9 px along it: only the across offset is measured.
         let (ax, ay) = (-uy, ux);
         let start = (cx + 6.0 * ax + 9.0 * ux, cy + 6.0 * ay + 9.0 * uy);
-        let (sx, sy) = cusps
-            .centre_shift(&img, w, h, start, 80.0, (0.9 * ux, 0.9 * uy), 100.0)
+        let found = cusps
+            .locate(&img, w, h, start, 80.0, (0.9 * ux, 0.9 * uy), 100.0)
             .unwrap();
+        let (sx, sy) = found.shift_from(start.0, start.1);
         let (along, across) = (sx * ux + sy * uy, sx * ax + sy * ay);
         assert!(along.abs() < 1e-12, "along {along}");
         assert!((across + 6.0).abs() < 0.3, "across {across}");
+        // The half-width is the silhouette's support across the sun, |M^T n|; the quantile
+        // tails (7 of the 3800 lit pixels here) clip the pointed tips by about a pixel.
+        assert!(
+            found.half_width < norm && found.half_width > norm - 1.2,
+            "{} vs {norm}",
+            found.half_width
+        );
         // Sun along the line of sight: no across direction.
         assert_eq!(
-            cusps.centre_shift(&img, w, h, start, 80.0, (0.05, 0.0), 100.0),
+            cusps.locate(&img, w, h, start, 80.0, (0.05, 0.0), 100.0),
             None
         );
         // Nothing lit within reach.
         assert_eq!(
-            cusps.centre_shift(&img, w, h, (5.0, 5.0), 3.0, (ux, uy), 100.0),
+            cusps.locate(&img, w, h, (5.0, 5.0), 3.0, (ux, uy), 100.0),
             None
         );
     }

@@ -64,19 +64,27 @@ pub struct ClambEstimator {
     name: &'static str,
     config: clamb_core::ClambConfig,
     calibration: clamb_core::Calibration,
+    /// Tell CLAMB the frame's spin pole ([`FrameInput::pole_camera`]).
+    with_pole: bool,
     clamb: Option<clamb_core::Clamb>,
 }
 
 impl ClambEstimator {
-    pub fn new(config: clamb_core::ClambConfig, calibration: clamb_core::Calibration) -> Self {
-        let name = match config.mode {
-            clamb_core::ClambMode::Paper => "clamb-paper",
-            clamb_core::ClambMode::Improved => "clamb",
+    pub fn new(
+        config: clamb_core::ClambConfig,
+        calibration: clamb_core::Calibration,
+        with_pole: bool,
+    ) -> Self {
+        let name = match (config.mode, with_pole) {
+            (clamb_core::ClambMode::Paper, _) => "clamb-paper",
+            (clamb_core::ClambMode::Improved, false) => "clamb",
+            (clamb_core::ClambMode::Improved, true) => "clamb-pole",
         };
         Self {
             name,
             config,
             calibration,
+            with_pole,
             clamb: None,
         }
     }
@@ -116,9 +124,10 @@ impl Estimator for ClambEstimator {
         }
         let clamb = self.clamb.as_mut().expect("planned above");
         let report = clamb
-            .process(
+            .process_with_pole(
                 frame.image,
                 Some(frame.sun_camera),
+                self.with_pole.then_some(frame.pole_camera),
                 &clamb_core::CancelToken::new(),
             )
             .map_err(|e| e.to_string())?;

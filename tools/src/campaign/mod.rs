@@ -55,6 +55,8 @@ pub struct FrameInput<'a> {
     pub image: &'a GrayImage,
     /// Unit vector towards the Sun in the camera frame (what the GNC provides).
     pub sun_camera: Vec3,
+    /// Didymos' spin pole in the camera frame (what the GNC knows from attitude and ephemeris).
+    pub pole_camera: Vec3,
 }
 
 /// What an algorithm returns for one frame.
@@ -277,6 +279,7 @@ pub fn run(
             index: truth.index,
             image: &image,
             sun_camera: sun,
+            pole_camera: truth.didymos_pole_camera(),
         };
         let start = Instant::now();
         let result = estimator.estimate(&input);

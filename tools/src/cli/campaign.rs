@@ -20,6 +20,9 @@ use crate::scene::SceneGenerator;
 pub enum Algorithm {
     /// CLAMB, the improved chain (radius scan, then a fit of the sun-facing limb).
     Clamb,
+    /// The improved chain told Didymos' spin pole in the camera frame (from the truth: what the
+    /// GNC knows from its attitude and the ephemeris), as `ipu process --pole` is.
+    ClambPole,
     /// CLAMB as the paper describes it (section 4).
     ClambPaper,
     /// The IP-SW's centre of brightness with masking, on Didymos (TM 220,2): no range, the
@@ -123,16 +126,17 @@ fn run_one(args: RunArgs) -> anyhow::Result<()> {
             )
         }
     };
-    let clamb = |mode| {
+    let clamb = |mode, with_pole| {
         let config = clamb_core::ClambConfig {
             mode,
             ..clamb_core::ClambConfig::default()
         };
-        Box::new(ClambEstimator::new(config, calibration.clone()))
+        Box::new(ClambEstimator::new(config, calibration.clone(), with_pole))
     };
     let mut estimator: Box<dyn Estimator> = match args.algorithm {
-        Algorithm::Clamb => clamb(clamb_core::ClambMode::Improved),
-        Algorithm::ClambPaper => clamb(clamb_core::ClambMode::Paper),
+        Algorithm::Clamb => clamb(clamb_core::ClambMode::Improved, false),
+        Algorithm::ClambPole => clamb(clamb_core::ClambMode::Improved, true),
+        Algorithm::ClambPaper => clamb(clamb_core::ClambMode::Paper, false),
         Algorithm::Cob => Box::new(CobEstimator::new(
             clamb_core::cob::CobConfig::default(),
             focal_px,

@@ -144,6 +144,17 @@ pub struct FrameTruth {
     pub dimorphos: BodyTruth,
 }
 
+impl FrameTruth {
+    /// Didymos' spin pole (the system frame's z axis) in the camera frame: what the GNC knows
+    /// from its attitude and the body's ephemeris.
+    pub fn didymos_pole_camera(&self) -> Vec3 {
+        self.camera_attitude
+            .to_matrix()
+            .transpose()
+            .apply(Vec3::new(0.0, 0.0, 1.0))
+    }
+}
+
 /// An image and its truth.
 #[derive(Debug, Clone)]
 pub struct Frame {
