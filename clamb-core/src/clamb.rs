@@ -105,6 +105,9 @@ pub struct ClambReport {
     /// The sun direction used (given, or estimated when `sun_estimated`).
     pub sun: Vec3,
     pub sun_estimated: bool,
+    /// The unit spin pole the silhouette was fitted with; `None` when none was given or it was
+    /// not used (the paper chain, a spherical body, no limb fit).
+    pub pole: Option<Vec3>,
     /// Phase angle of the sun direction used, degrees.
     pub phase_deg: f64,
     pub mode: ClambMode,
@@ -491,6 +494,7 @@ impl Clamb {
         let body = self.config.body();
         let f_work = self.focal_length / self.binning as f64;
         let mut range = f_work * 0.5 * body.mean_diameter_m / coarse_work;
+        let mut pole_used = None;
 
         if self.config.mode == ClambMode::Improved {
             let search = LimbSearch {
@@ -508,7 +512,9 @@ impl Clamb {
             // has polar / equatorial = (d / D)^3; its silhouette's axis ratio lies between that
             // (equator-on) and 1 (pole-on).
             let polar_ratio = (body.mean_diameter_m / body.equatorial_diameter_m).powi(3);
-            let outline = pole.map(|p| Outline::of_spheroid(p, polar_ratio));
+            let outline = pole
+                .filter(|_| !body.is_spherical())
+                .map(|p| Outline::of_spheroid(p, polar_ratio));
             let shape = match outline {
                 _ if body.is_spherical() => LimbShape::Circle,
                 None => LimbShape::Ellipse {
@@ -542,8 +548,11 @@ impl Clamb {
             };
             // With the pole the outline is known but for its size, and the cusps are its
             // extremes across the sun: their half-width gives the size more steadily than the
-            // curvature of a rough half-limb does, and the limb then gives the centre.
-            if let (Some(o), Some(c)) = (outline, cusps) {
+            // curvature of a rough half-limb does, and the limb then gives the centre. A limb
+            // that the ellipse fits to a fraction of a pixel sizes itself better than the tapered
+            // cusp tips can (1 to 2 % short on a Lambert ellipsoid).
+            let rough = fit.is_some_and(|f| f.rms > SMOOTH_LIMB_RMS);
+            if let (Some(o), Some(c), true) = (outline, cusps, rough) {
                 let sized = LimbShape::Oriented {
                     axis_ratio: o.axis_ratio,
                     theta: o.theta,
@@ -553,6 +562,7 @@ impl Clamb {
             }
             match fit {
                 Some(fit) => {
+                    pole_used = outline.and(pole);
                     x = fit.x;
                     y = fit.y;
                     radius = fit.semi_major * body.mean_diameter_m / body.equatorial_diameter_m;
@@ -610,6 +620,7 @@ impl Clamb {
             elapsed: started.elapsed(),
             sun,
             sun_estimated,
+            pole: pole_used,
             phase_deg: cos_phase.acos().to_degrees(),
             mode: self.config.mode,
             scan_binning: scan_binning as u32,
@@ -807,6 +818,11 @@ impl Outline {
         half_width / along_major.hypot(self.axis_ratio * along_minor)
     }
 }
+
+/// A limb-fit RMS residual (working pixels) below which the limb is smooth enough for its own
+/// curvature to size the known-pole silhouette: 0.1 px on a rendered ellipsoid, 1 to 11 px on the
+/// rough fly-by body.
+const SMOOTH_LIMB_RMS: f64 = 0.5;
 
 /// Lit pixels within this many semi-major axes of the limb-fit centre count for the cusps: the
 /// body's rough limb reaches a few per cent past the fitted ellipse, a second body farther out

@@ -100,8 +100,13 @@ impl Cusps {
     }
 }
 
-/// Fraction of the lit pixels taken as each cusp's tail.
+/// Fraction of the lit pixels taken as each cusp's tail for the midpoint: the tips are clipped
+/// alike at both ends, and a deep tail ignores a few pixels of roughness or noise.
 const CUSP_QUANTILE: f64 = 0.002;
+/// The same for the half-width, which wants the tips' true reach: the tips taper (Lambert
+/// brightness falls to zero at the terminator), and a 0.2 % tail clips 3.5 % off the width of a
+/// Lambert ellipsoid at 90 deg phase (tests/clamb_oblate.rs), a 0.05 % tail 1.5 %.
+const CUSP_WIDTH_QUANTILE: f64 = 0.0005;
 
 impl CuspLocator {
     /// Buffers for offsets up to `max_reach` pixels.
@@ -165,14 +170,19 @@ impl CuspLocator {
         if lit < 20 {
             return None;
         }
-        let tail = CUSP_QUANTILE * lit as f64;
-        let low = quantile_offset(histogram.iter().copied(), tail)? - half;
-        let high = half - quantile_offset(histogram.iter().rev().copied(), tail)?;
+        let extremes = |quantile: f64| {
+            let tail = quantile * lit as f64;
+            let low = quantile_offset(histogram.iter().copied(), tail)? - half;
+            let high = half - quantile_offset(histogram.iter().rev().copied(), tail)?;
+            Some((low, high))
+        };
+        let (low, high) = extremes(CUSP_QUANTILE)?;
+        let (outer_low, outer_high) = extremes(CUSP_WIDTH_QUANTILE)?;
         let offset = 0.5 * (low + high);
         Some(Cusps {
             axis: (ax, ay),
             midpoint: (x + offset * ax, y + offset * ay),
-            half_width: 0.5 * (high - low),
+            half_width: 0.5 * (outer_high - outer_low),
         })
     }
 }
@@ -988,9 +998,9 @@ mod tests {
         assert!(along.abs() < 1e-12, "along {along}");
         assert!((across + 6.0).abs() < 0.3, "across {across}");
         // The half-width is the silhouette's support across the sun, |M^T n|; the quantile
-        // tails (7 of the 3800 lit pixels here) clip the pointed tips by about a pixel.
+        // tails (2 of the 3800 lit pixels here) clip the pointed tips by a fraction of a pixel.
         assert!(
-            found.half_width < norm && found.half_width > norm - 1.2,
+            found.half_width < norm && found.half_width > norm - 0.6,
             "{} vs {norm}",
             found.half_width
         );

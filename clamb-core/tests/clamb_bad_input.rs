@@ -79,6 +79,16 @@ fn wrong_size_bad_sun_and_cancellation_are_errors() {
             .unwrap_err();
         assert!(matches!(err, ClambError::InvalidSunVector { .. }), "{err}");
         assert_eq!(err.reason_code(), 4);
+        let err = clamb
+            .process_with_pole(
+                &image,
+                Some(sun_from(60.0, 30.0)),
+                Some(bad),
+                &CancelToken::new(),
+            )
+            .unwrap_err();
+        assert!(matches!(err, ClambError::InvalidPoleVector { .. }), "{err}");
+        assert_eq!(err.reason_code(), 7);
     }
     let cancel = CancelToken::new();
     cancel.cancel();

@@ -2,8 +2,8 @@
 //! (independent renderer), at phase 70-90 deg, ranges 10.5-20 km, various spins and pole
 //! tilts, Dimorphos (177 x 174 x 116 m) in view in some frames. Truth (DESIGN.md): centre =
 //! pinhole projection of the body centre; radius = projection of the mean radius (382.5 m) at the
-//! true range; range = camera-to-centre distance. Both chains are measured; the improved chain
-//! must beat the paper's on centre, radius and range.
+//! true range; range = camera-to-centre distance. Both chains are measured, and the improved chain
+//! also told the spin pole; the improved chain must beat the paper's on centre, radius and range.
 
 mod render;
 
@@ -104,6 +104,8 @@ struct Truth {
     radius: f64,
     range: f64,
     sun_dir: (f64, f64),
+    /// The spin pole (body z) in the camera frame.
+    pole: clamb_core::Vec3,
 }
 
 fn render(frame: &Frame, seed: u64) -> (clamb_core::GrayImage, clamb_core::Vec3, Truth) {
@@ -158,6 +160,7 @@ fn render(frame: &Frame, seed: u64) -> (clamb_core::GrayImage, clamb_core::Vec3,
         radius: cam.f * 382.5 / frame.range_m,
         range: frame.range_m,
         sun_dir: (az.cos(), az.sin()),
+        pole: clamb_core::Vec3::new(rotation[0][2], rotation[1][2], rotation[2][2]),
     };
     (image, sun, truth)
 }
@@ -198,11 +201,13 @@ impl Errors {
 fn oblate_body_both_chains() {
     let mut paper = Errors::default();
     let mut improved = Errors::default();
+    let mut with_pole = Errors::default();
     for (i, frame) in FRAMES.iter().enumerate() {
         let (image, sun, truth) = render(frame, 300 + i as u64);
-        for (mode, errors) in [
-            (ClambMode::Paper, &mut paper),
-            (ClambMode::Improved, &mut improved),
+        for (mode, pole, errors) in [
+            (ClambMode::Paper, None, &mut paper),
+            (ClambMode::Improved, None, &mut improved),
+            (ClambMode::Improved, Some(truth.pole), &mut with_pole),
         ] {
             let config = ClambConfig {
                 mode,
@@ -210,10 +215,11 @@ fn oblate_body_both_chains() {
             };
             let mut clamb = Clamb::new(&config, SIZE, SIZE).unwrap();
             let r = clamb
-                .process(&image, Some(sun), &CancelToken::new())
+                .process_with_pole(&image, Some(sun), pole, &CancelToken::new())
                 .unwrap();
             println!(
-                "{mode:?} range {:5.1} km phase {:4.1}: centre err ({:+7.2}, {:+7.2}) radius {:7.2} (truth {:6.2}) range {:+6.2} % flags {:#06x}",
+                "{mode:?} pole {:5} range {:5.1} km phase {:4.1}: centre err ({:+7.2}, {:+7.2}) radius {:7.2} (truth {:6.2}) range {:+6.2} % flags {:#06x}",
+                pole.is_some(),
                 frame.range_m / 1e3,
                 frame.phase,
                 r.centre_x - truth.x,
@@ -227,7 +233,11 @@ fn oblate_body_both_chains() {
             errors.add(&r, &truth);
         }
     }
-    for (name, e) in [("paper", &paper), ("improved", &improved)] {
+    for (name, e) in [
+        ("paper", &paper),
+        ("improved", &improved),
+        ("pole", &with_pole),
+    ] {
         println!(
             "{name:>8}: mean |err| x {:.2} y {:.2} along-sun {:.2} across-sun {:.2} px, radius {:.2} px, range {:.2} %, worst centre {:.2} px",
             e.mean(e.x),
@@ -248,6 +258,15 @@ fn oblate_body_both_chains() {
     );
     assert!(improved.mean(improved.radius) < 1.0);
     assert!(improved.mean(improved.range_pct) < 0.3);
+    // Told the pole, on this smooth body the limb sizes the silhouette itself (its fit RMS is
+    // about 0.1 px): as good as the free ellipse, measured worst centre 3.2 px.
+    assert!(
+        with_pole.worst_centre < 3.5,
+        "pole worst centre {}",
+        with_pole.worst_centre
+    );
+    assert!(with_pole.mean(with_pole.radius) < 1.0);
+    assert!(with_pole.mean(with_pole.range_pct) < 0.3);
     assert!(improved.mean(improved.along) < paper.mean(paper.along));
     assert!(improved.mean(improved.radius) < paper.mean(paper.radius));
     assert!(improved.mean(improved.range_pct) < paper.mean(paper.range_pct));

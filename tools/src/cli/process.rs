@@ -101,6 +101,11 @@ pub struct ProcessArgs {
     /// the centre of brightness without it applies no phase correction.
     #[arg(long, value_parser = parse_sun, allow_hyphen_values = true)]
     pub sun: Option<Vec3>,
+    /// CLAMB: the target's spin pole X,Y,Z in the camera frame (either sign), as the GNC knows
+    /// it from its attitude and the ephemeris. For an oblate body the improved chain then fits
+    /// the silhouette this pole implies, sized by the cusps, instead of a free ellipse.
+    #[arg(long, value_parser = parse_pole, allow_hyphen_values = true)]
+    pub pole: Option<Vec3>,
     #[arg(long, value_enum, default_value = "clamb")]
     pub algorithm: AlgorithmArg,
     /// The body sought (CLAMB, centre of brightness; default Didymos, or the CLAMB
@@ -150,20 +155,29 @@ pub struct ProcessArgs {
 }
 
 fn parse_sun(s: &str) -> Result<Vec3, String> {
+    parse_direction(s, "sun")
+}
+
+fn parse_pole(s: &str) -> Result<Vec3, String> {
+    parse_direction(s, "pole")
+}
+
+/// A non-zero finite direction `X,Y,Z`, normalised; `what` names it in the errors.
+fn parse_direction(s: &str, what: &str) -> Result<Vec3, String> {
     let parts: Vec<&str> = s.split(',').collect();
     if parts.len() != 3 {
-        return Err(format!("sun '{s}' is not X,Y,Z"));
+        return Err(format!("{what} '{s}' is not X,Y,Z"));
     }
     let mut v = [0.0; 3];
     for (slot, p) in v.iter_mut().zip(&parts) {
         *slot = p
             .trim()
             .parse::<f64>()
-            .map_err(|_| format!("sun component '{p}' is not a number"))?;
+            .map_err(|_| format!("{what} component '{p}' is not a number"))?;
     }
-    let sun = Vec3::new(v[0], v[1], v[2]);
-    sun.normalized()
-        .ok_or_else(|| format!("sun '{s}' must be finite and non-zero"))
+    Vec3::new(v[0], v[1], v[2])
+        .normalized()
+        .ok_or_else(|| format!("{what} '{s}' must be finite and non-zero"))
 }
 
 fn parse_predicted(s: &str) -> Result<(f64, f64), String> {
@@ -200,6 +214,7 @@ fn check_options(args: &ProcessArgs) -> Result<()> {
         }
         AlgorithmArg::Cob => {
             refuse(args.reference.is_some(), "--reference", "klt")?;
+            refuse(args.pole.is_some(), "--pole", "clamb")?;
             refuse(args.profile.is_some(), "--profile", "clamb")?;
             refuse(args.mode.is_some(), "--mode", "clamb")?;
             // clamb-core calibrates inside CLAMB's preprocessing; the centre of brightness and KLT
@@ -211,6 +226,7 @@ fn check_options(args: &ProcessArgs) -> Result<()> {
                 bail!("--algorithm klt needs --reference REF_IMAGE");
             }
             refuse(args.sun.is_some(), "--sun", "clamb and cob")?;
+            refuse(args.pole.is_some(), "--pole", "clamb")?;
             refuse(args.predicted.is_some(), "--predicted", "cob")?;
             refuse(args.fov_deg.is_some(), "--fov-deg", "clamb and cob")?;
             refuse(args.target.is_some(), "--target", "clamb and cob")?;
@@ -445,7 +461,7 @@ impl Runner {
                         e.insert(clamb)
                     }
                 };
-                let report = clamb.process(&image, args.sun, cancel)?;
+                let report = clamb.process_with_pole(&image, args.sun, args.pole, cancel)?;
                 if !report.centre_x.is_finite() || !report.centre_y.is_finite() {
                     bail!("non-finite centre");
                 }
@@ -590,6 +606,7 @@ pub fn report_json(path: &Path, algorithm: Algorithm, r: &ClambReport) -> serde_
         "peak_correlation": r.peak_correlation,
         "sun_estimated": r.sun_estimated,
         "sun": [r.sun.x, r.sun.y, r.sun.z],
+        "pole": r.pole.map(|p| [p.x, p.y, p.z]),
         "phase_deg": r.phase_deg,
         "lit_pixels": r.lit_pixels,
         "scan_binning": r.scan_binning,
@@ -810,6 +827,7 @@ mod tests {
     fn args(images: Vec<PathBuf>) -> ProcessArgs {
         ProcessArgs {
             sun: Some(Vec3::new(0.0, 1.0, 0.0)),
+            pole: None,
             algorithm: AlgorithmArg::Clamb,
             target: None,
             predicted: None,
@@ -891,6 +909,29 @@ mod tests {
         );
         assert!(lines[1]["error"].as_str().unwrap().contains("blank"));
         assert!(lines[2]["error"].is_string());
+        assert!(first["pole"].is_null());
+    }
+
+    #[test]
+    fn a_pole_along_the_line_of_sight_fits_a_round_silhouette_and_is_reported() {
+        // Didymos (the default body) seen pole-on outlines a circle.
+        let dir = tempfile::tempdir().unwrap();
+        let good = dir.path().join("good.pgm");
+        write_pgm(&good, &half_lit_disc(256, 120.0, 130.0, 50.0)).unwrap();
+        let mut a = args(vec![good]);
+        a.pole = Some(Vec3::new(0.0, 0.0, -1.0));
+        let mut out = Vec::new();
+        assert_eq!(run_to(&a, &mut out).unwrap(), 0);
+        let line: serde_json::Value = serde_json::from_slice(&out).unwrap();
+        assert_eq!(line["pole"], serde_json::json!([0.0, 0.0, -1.0]));
+        let (x, y) = (
+            line["centre_x"].as_f64().unwrap(),
+            line["centre_y"].as_f64().unwrap(),
+        );
+        assert!(
+            (x - 120.0).abs() < 1.0 && (y - 130.0).abs() < 1.0,
+            "({x}, {y})"
+        );
     }
 
     #[test]
@@ -971,5 +1012,7 @@ mod tests {
         assert!(parse_sun("nan,0,1").is_err());
         assert!(parse_sun("1,2").is_err());
         assert!(parse_sun("a,b,c").is_err());
+        assert!(parse_pole("0,0,-2").unwrap().z == -1.0);
+        assert!(parse_pole("0,inf,0").unwrap_err().contains("pole"));
     }
 }
