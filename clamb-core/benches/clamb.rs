@@ -1,7 +1,7 @@
 //! CLAMB per-frame time on 1020 x 1020 frames (a Lambert sphere of radius 250 px at 80 deg phase,
 //! with noise): improved chain at full resolution and in the flight configuration, and the
 //! paper's chain; with the sphere's own body model (circle limb fit) and with Didymos' (ellipse
-//! limb fit). Run: `cargo bench -p clamb-core --bench clamb -- --warm-up-time 1 --measurement-time 3`.
+//! limb fit, free or from a given spin pole). Run: `cargo bench -p clamb-core --bench clamb -- --warm-up-time 1 --measurement-time 3`.
 
 #[path = "../tests/render/mod.rs"]
 mod render;
@@ -61,7 +61,7 @@ fn bench(c: &mut Criterion) {
     group.sample_size(10);
     for (name, mut config) in configs {
         config.didymos = BodyConfig::sphere(765.0);
-        bench_one(&mut group, name, &config, &image, sun, &cancel);
+        bench_one(&mut group, name, &config, &image, (sun, None), &cancel);
     }
     // Didymos' own body: the limb fit is the bounded-ratio ellipse, not the circle.
     bench_one(
@@ -69,7 +69,16 @@ fn bench(c: &mut Criterion) {
         "improved_full_res_ellipse_limb_1020",
         &ClambConfig::default(),
         &image,
-        sun,
+        (sun, None),
+        &cancel,
+    );
+    // Told the spin pole (tilted 20 deg towards the camera): the silhouette of known shape.
+    bench_one(
+        &mut group,
+        "improved_full_res_pole_1020",
+        &ClambConfig::default(),
+        &image,
+        (sun, Some(Vec3::new(0.0, -0.34, -0.94))),
         &cancel,
     );
     group.finish();
@@ -83,12 +92,16 @@ fn bench_one(
     name: &str,
     config: &ClambConfig,
     image: &GrayImage,
-    sun: Vec3,
+    (sun, pole): (Vec3, Option<Vec3>),
     cancel: &CancelToken,
 ) {
     let mut clamb = Clamb::new(config, 1020, 1020).unwrap();
     group.bench_function(name, |b| {
-        b.iter(|| clamb.process(image, Some(sun), cancel).unwrap())
+        b.iter(|| {
+            clamb
+                .process_with_pole(image, Some(sun), pole, cancel)
+                .unwrap()
+        })
     });
 }
 

@@ -12,7 +12,10 @@
 //!   body, an ellipse for an oblate one, whose major axis is the equatorial diameter. Radius
 //!   (major axis scaled by mean / equatorial diameter) and range come from that fit, and so does
 //!   the centre, except that for the ellipse its across-sun coordinate comes from the cusps of
-//!   the lit region ([`crate::limb::CuspLocator`]).
+//!   the lit region ([`crate::limb::CuspLocator`]). Given the body's spin pole in the camera
+//!   frame ([`Clamb::process_with_pole`]), an oblate body's silhouette is known but for its size:
+//!   the cusps, its extremes across the sun, size it (unless the limb is smooth enough to size
+//!   itself), and the limb gives the centre.
 //!
 //! Without a sun vector the illumination is estimated from the lit region's moments: the lit
 //! region of a Lambert sphere has area `pi r^2 (1 + cos a) / 2` and a width across the sun

@@ -11,7 +11,9 @@
 //! The ellipse is parametric (centre, semi-major axis, axis ratio, orientation) with the axis
 //! ratio bounded below by what the body allows, fitted by Levenberg-Marquardt on the Sampson
 //! distance: a free conic on a half-limb of a rough body is ill-posed (on the fly-by it fell back
-//! in 70 of 100 frames, or drifted hundreds of pixels).
+//! in 70 of 100 frames, or drifted hundreds of pixels). When the body's pole is known, the axis
+//! ratio and orientation are too ([`LimbShape::Oriented`]), and only the centre (and perhaps the
+//! size) is fitted.
 
 /// Shape fitted to the limb points.
 #[derive(Debug, Clone, Copy, PartialEq)]

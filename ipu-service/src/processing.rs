@@ -97,8 +97,12 @@ impl IpswProcessor {
             self.clamb = Some(clamb);
         }
         let clamb = self.clamb.as_mut().expect("planned above");
+        let pole = job
+            .parameters
+            .target_pole()
+            .map(|[x, y, z]| Vec3::new(f64::from(x), f64::from(y), f64::from(z)));
         let report = clamb
-            .process(&job.image, job.sun, cancel)
+            .process_with_pole(&job.image, job.sun, pole, cancel)
             .map_err(|e| match e {
                 ClambError::Cancelled => ProcessFailure::Cancelled,
                 e => ProcessFailure::Algorithm {

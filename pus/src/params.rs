@@ -115,6 +115,9 @@ pub enum ParamId {
     DeadlineMs = 0x000F,
     HkPeriodMs = 0x0010,
     TransferTimeoutMs = 0x0011,
+    TargetPoleX = 0x0012,
+    TargetPoleY = 0x0013,
+    TargetPoleZ = 0x0014,
 }
 
 /// One row of the parameter table.
@@ -150,7 +153,7 @@ const fn def(
 }
 
 /// The parameter table (ICD "Parameters"). Defaults follow the paper's configuration.
-pub const PARAMETER_TABLE: [ParamDef; 17] = [
+pub const PARAMETER_TABLE: [ParamDef; 20] = [
     def(
         ParamId::BrightPixelThreshold,
         "bright_pixel_threshold",
@@ -287,6 +290,30 @@ pub const PARAMETER_TABLE: [ParamDef; 17] = [
         ParamValue::U32(10000),
         "ms",
     ),
+    def(
+        ParamId::TargetPoleX,
+        "target_pole_x",
+        -1.0,
+        1.0,
+        ParamValue::F32(0.0),
+        "-",
+    ),
+    def(
+        ParamId::TargetPoleY,
+        "target_pole_y",
+        -1.0,
+        1.0,
+        ParamValue::F32(0.0),
+        "-",
+    ),
+    def(
+        ParamId::TargetPoleZ,
+        "target_pole_z",
+        -1.0,
+        1.0,
+        ParamValue::F32(0.0),
+        "-",
+    ),
 ];
 
 impl ParamId {
@@ -347,6 +374,9 @@ pub struct Parameters {
     pub deadline_ms: u32,
     pub hk_period_ms: u32,
     pub transfer_timeout_ms: u32,
+    /// The target's spin pole in the camera frame (x, y, z; either sign, normalised when used);
+    /// all zero: unknown.
+    pub target_pole: [f32; 3],
 }
 
 impl Default for Parameters {
@@ -366,6 +396,7 @@ impl Default for Parameters {
             deadline_ms: 0,
             hk_period_ms: 0,
             transfer_timeout_ms: 0,
+            target_pole: [0.0; 3],
         };
         for d in &PARAMETER_TABLE {
             p.store(d.id, d.default);
@@ -375,6 +406,11 @@ impl Default for Parameters {
 }
 
 impl Parameters {
+    /// The target's spin pole, `None` while it is the zero vector (unknown).
+    pub fn target_pole(&self) -> Option<[f32; 3]> {
+        (self.target_pole != [0.0; 3]).then_some(self.target_pole)
+    }
+
     /// The current value of `id`, in its table type.
     pub fn get(&self, id: ParamId) -> ParamValue {
         use ParamValue as V;
@@ -396,6 +432,9 @@ impl Parameters {
             ParamId::DeadlineMs => V::U32(self.deadline_ms),
             ParamId::HkPeriodMs => V::U32(self.hk_period_ms),
             ParamId::TransferTimeoutMs => V::U32(self.transfer_timeout_ms),
+            ParamId::TargetPoleX => V::F32(self.target_pole[0]),
+            ParamId::TargetPoleY => V::F32(self.target_pole[1]),
+            ParamId::TargetPoleZ => V::F32(self.target_pole[2]),
         }
     }
 
@@ -421,6 +460,9 @@ impl Parameters {
             (ParamId::DeadlineMs, V::U32(v)) => self.deadline_ms = v,
             (ParamId::HkPeriodMs, V::U32(v)) => self.hk_period_ms = v,
             (ParamId::TransferTimeoutMs, V::U32(v)) => self.transfer_timeout_ms = v,
+            (ParamId::TargetPoleX, V::F32(v)) => self.target_pole[0] = v,
+            (ParamId::TargetPoleY, V::F32(v)) => self.target_pole[1] = v,
+            (ParamId::TargetPoleZ, V::F32(v)) => self.target_pole[2] = v,
             _ => {}
         }
     }
@@ -473,6 +515,28 @@ mod tests {
         }
         assert_eq!(p.deadline_ms, 48_000);
         assert_eq!(p.field_of_view_deg, 5.5);
+    }
+
+    #[test]
+    fn the_target_pole_is_unknown_until_set_and_again_when_zeroed() {
+        let mut p = Parameters::default();
+        assert_eq!(p.target_pole(), None);
+        p.set_all(&[
+            (ParamId::TargetPoleY, ParamValue::F32(-0.34)),
+            (ParamId::TargetPoleZ, ParamValue::F32(-0.94)),
+        ])
+        .unwrap();
+        assert_eq!(p.target_pole(), Some([0.0, -0.34, -0.94]));
+        assert!(matches!(
+            p.set_all(&[(ParamId::TargetPoleX, ParamValue::F32(1.5))]),
+            Err(ParamError::OutOfRange { .. })
+        ));
+        p.set_all(&[
+            (ParamId::TargetPoleY, ParamValue::F32(0.0)),
+            (ParamId::TargetPoleZ, ParamValue::F32(-0.0)),
+        ])
+        .unwrap();
+        assert_eq!(p.target_pole(), None);
     }
 
     #[test]

@@ -58,6 +58,10 @@ pub struct Args {
     /// Cut the nominal link at step K (mid-upload); the loop goes on over the redundant link.
     #[arg(long, value_name = "K")]
     pub kill_nominal_at: Option<usize>,
+    /// Do not tell the IPU Didymos' spin pole before each CLAMB request (the target_pole
+    /// parameters stay unknown, and CLAMB fits a free ellipse).
+    #[arg(long)]
+    pub no_pole: bool,
     /// Real-time factor: scenario seconds per wall-clock second (0: as fast as possible).
     #[arg(long, default_value_t = 0.0)]
     pub realtime: f64,
@@ -132,6 +136,7 @@ pub fn config(args: &Args) -> anyhow::Result<HilConfig> {
     };
     config.initial_offset_px = initial_offset;
     config.kill_nominal_at = args.kill_nominal_at;
+    config.tell_pole = !args.no_pole;
     config.realtime = args.realtime;
     config.converge_px = args.converge_px;
     if !(args.timeout.is_finite() && args.timeout > 0.0) {

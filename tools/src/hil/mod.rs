@@ -24,6 +24,8 @@ use std::time::{Duration, Instant};
 use ipu_service::ServiceConfig;
 use pus::hk::Link;
 use pus::ids::Target;
+use pus::params::{ParamId, ParamValue};
+use pus::tc::Telecommand;
 use pus::time::CucTime;
 use pus::tm::{TmReport, validity};
 use pus::verification::FailureNotice;
@@ -54,6 +56,8 @@ pub enum HilError {
     LinksLost { step: usize },
     #[error("step {step}: rendering stopped: {reason}")]
     Render { step: usize, reason: String },
+    #[error("step {step}: the IPU refused the target pole: {outcome:?}")]
+    PoleRefused { step: usize, outcome: Outcome },
     #[error("{path}: {source}")]
     Io {
         path: String,
@@ -115,6 +119,9 @@ pub struct HilConfig {
     pub initial_offset_px: Option<[f64; 2]>,
     /// Cut the nominal link at this step, with the middle uplink part in flight.
     pub kill_nominal_at: Option<usize>,
+    /// Tell the IPU Didymos' spin pole in the camera frame before each CLAMB request (20,3 of
+    /// the target_pole parameters), as the GNC knows it from its attitude and the ephemeris.
+    pub tell_pole: bool,
     /// Scenario seconds per wall-clock second; 0 runs as fast as possible.
     pub realtime: f64,
     /// A step is converged when its pointing error is below this, px.
@@ -135,6 +142,7 @@ impl HilConfig {
             controller: ControllerConfig::default(),
             initial_offset_px: None,
             kill_nominal_at: None,
+            tell_pole: true,
             realtime: 0.0,
             converge_px: 20.0,
             timing: LinkTiming {
@@ -394,6 +402,23 @@ async fn run_loop(
             .upload(image_id, &frame.image, acquisition, cut, k)
             .await?;
 
+        if config.tell_pole && config.algorithm == HilAlgorithm::Clamb {
+            let pole = truth.didymos_pole_camera();
+            let set = Telecommand::SetParameters {
+                values: vec![
+                    (ParamId::TargetPoleX, ParamValue::F32(pole.x as f32)),
+                    (ParamId::TargetPoleY, ParamValue::F32(pole.y as f32)),
+                    (ParamId::TargetPoleZ, ParamValue::F32(pole.z as f32)),
+                ],
+            };
+            let verification = links.execute(&set, false, k).await?;
+            if verification.outcome != Outcome::Completed {
+                return Err(HilError::PoleRefused {
+                    step: k,
+                    outcome: verification.outcome,
+                });
+            }
+        }
         let sun = truth.sun_camera.map(|v| v as f32);
         let request = match config.algorithm {
             HilAlgorithm::Clamb => ProcessRequest::clamb(image_id, sun),
