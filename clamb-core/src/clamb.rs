@@ -350,22 +350,18 @@ impl Clamb {
                 actual_height: image.height(),
             });
         }
-        let given_sun = match sun {
-            Some(s) => Some(s.normalized().ok_or(ClambError::InvalidSunVector {
-                x: s.x,
-                y: s.y,
-                z: s.z,
-            })?),
-            None => None,
-        };
-        let pole = match pole {
-            Some(p) => Some(p.normalized().ok_or(ClambError::InvalidPoleVector {
-                x: p.x,
-                y: p.y,
-                z: p.z,
-            })?),
-            None => None,
-        };
+        let given_sun = sun
+            .map(|s @ Vec3 { x, y, z }| {
+                s.normalized()
+                    .ok_or(ClambError::InvalidSunVector { x, y, z })
+            })
+            .transpose()?;
+        let pole = pole
+            .map(|p @ Vec3 { x, y, z }| {
+                p.normalized()
+                    .ok_or(ClambError::InvalidPoleVector { x, y, z })
+            })
+            .transpose()?;
         let full_scale = image.bit_depth().max_value();
         // Counted in u16 lanes over chunks short enough not to overflow them.
         let saturated: usize = image

@@ -822,6 +822,16 @@ mod tests {
         img
     }
 
+    /// Inside an ellipse of semi-axes `a`, `b` with the major axis at `tilt` (offsets from the
+    /// centre).
+    fn in_tilted_ellipse(a: f64, b: f64, tilt: f64) -> impl Fn(f64, f64) -> bool {
+        move |dx, dy| {
+            let u = (dx * tilt.cos() + dy * tilt.sin()) / a;
+            let v = (-dx * tilt.sin() + dy * tilt.cos()) / b;
+            u * u + v * v <= 1.0
+        }
+    }
+
     /// A uniformly bright, axis-aligned elliptic disc.
     fn disc(w: usize, h: usize, cx: f64, cy: f64, a: f64, b: f64) -> Vec<f32> {
         coverage(w, h, cx, cy, |dx, dy| {
@@ -897,11 +907,7 @@ mod tests {
         // A tilted ellipse (semi-axes 60 and 45, major axis at 25 deg), its sun-facing limb.
         let (w, h, cx, cy) = (200, 180, 97.4, 91.7);
         let (a, b, tilt) = (60.0f64, 45.0f64, 25f64.to_radians());
-        let img = coverage(w, h, cx, cy, |dx, dy| {
-            let u = (dx * tilt.cos() + dy * tilt.sin()) / a;
-            let v = (-dx * tilt.sin() + dy * tilt.cos()) / b;
-            u * u + v * v <= 1.0
-        });
+        let img = coverage(w, h, cx, cy, in_tilted_ellipse(a, b, tilt));
         let mut fitter = LimbFitter::new(1440);
         for semi_major in [None, Some(60.0)] {
             let fit = fitter
@@ -983,10 +989,9 @@ mod tests {
         if chord_x * ux + chord_y * uy < 0.0 {
             (chord_x, chord_y) = (-chord_x, -chord_y);
         }
+        let inside = in_tilted_ellipse(a, b, tilt);
         let img = coverage(w, h, cx, cy, |dx, dy| {
-            let u = (dx * tilt.cos() + dy * tilt.sin()) / a;
-            let v = (-dx * tilt.sin() + dy * tilt.cos()) / b;
-            u * u + v * v <= 1.0 && dx * chord_x + dy * chord_y >= 0.0
+            inside(dx, dy) && dx * chord_x + dy * chord_y >= 0.0
         });
         let mut cusps = CuspLocator::new(300);
         // Start 6 px off across the sun and 9 px along it: only the across offset is measured.

@@ -197,3 +197,57 @@ async fn a_parameter_set_mid_upload_keeps_the_transfer_and_changes_the_next_requ
     ipu.shutdown();
     ipu.stopped().await;
 }
+
+#[tokio::test]
+async fn a_target_pole_set_by_20_3_reaches_clamb_until_it_is_zeroed() {
+    let ipu = start_ipu().await;
+    let mut obc = nominal(&ipu).await;
+    let sun = sun_at(80.0, 30.0);
+    let image = lambert_sphere(512, 512, 240.2, 260.9, 110.0, sun, 200.0);
+    obc.upload_image(3, &image).await.expect("upload completes");
+    let set_pole = |pole: [f32; 3]| pus::tc::Telecommand::SetParameters {
+        values: [
+            pus::params::ParamId::TargetPoleX,
+            pus::params::ParamId::TargetPoleY,
+            pus::params::ParamId::TargetPoleZ,
+        ]
+        .into_iter()
+        .zip(pole.map(pus::params::ParamValue::F32))
+        .collect(),
+    };
+    let direct = |pole: Option<[f32; 3]>| {
+        Clamb::new(&ClambConfig::default(), 512, 512)
+            .unwrap()
+            .process_with_pole(
+                &image,
+                Some(clamb_core::Vec3::new(sun[0], sun[1], sun[2])),
+                pole.map(|p| clamb_core::Vec3::new(p[0].into(), p[1].into(), p[2].into())),
+                &CancelToken::new(),
+            )
+            .unwrap()
+    };
+    let tilted = [0.0, -0.6, -0.8];
+    let (with_pole, without) = (direct(Some(tilted)), direct(None));
+    assert_ne!(
+        with_pole.centre_x, without.centre_x,
+        "the pole changes the fit"
+    );
+    for (pole, expected) in [(tilted, &with_pole), ([0.0; 3], &without)] {
+        execute_ok(&mut obc, &set_pole(pole)).await;
+        let result = obc
+            .process(ProcessRequest::clamb(3, sun_f32(sun)))
+            .await
+            .expect("processing completes");
+        let TmReport::Clamb(report) = result.report else {
+            panic!("expected a CLAMB report, got {:?}", result.report);
+        };
+        assert_eq!(
+            report.centre,
+            [expected.centre_x as f32, expected.centre_y as f32],
+            "pole {pole:?}"
+        );
+        assert_eq!(report.radius, expected.radius_px as f32, "pole {pole:?}");
+    }
+    ipu.shutdown();
+    ipu.stopped().await;
+}

@@ -53,10 +53,12 @@ fn config() -> HilConfig {
 /// Bound on the steady-state pointing error, px, from the measured estimator error. To first
 /// order the loop error is e' = (1 - g) e - g n + w (docs/hil.md): with g = 0.6 its RMS is
 /// 0.65 x the estimator's RMS error n plus 1.09 x the 1 px disturbance w. Measured on these
-/// frames (first run of this test, seed 1): the IPU's CLAMB centre is 6.0 px off the truth on
-/// average, 17.1 px at worst (31 to 72 px discs, binned by the IPU), about 7.5 px RMS, so the
-/// loop error is about 5 px RMS and its 3-sigma 15 px; the measured steady state was 5.4 px mean,
-/// 13.3 px worst. The bound is 16 px, the mean's bound 8 px; the initial error is 73 px and an
+/// frames (first run of this test, seed 1, before the GNC told the IPU the spin pole): the IPU's
+/// CLAMB centre was 6.0 px off the truth on average, 17.1 px at worst (31 to 72 px discs, binned by
+/// the IPU), about 7.5 px RMS, so the loop error about 5 px RMS and its 3-sigma 15 px; the steady
+/// state was 5.4 px mean, 13.3 px worst. Told the pole, the estimator error is 1.2 px mean, 1.8 px
+/// worst, and the steady state 2.6 px mean, 11.0 px worst (the disturbance and the first steps'
+/// transient). The bound is 16 px, the mean's bound 8 px; the initial error is 73 px and an
 /// uncorrected fly-by drifts by 29 px a step.
 const STEADY_BOUND_PX: f64 = 16.0;
 const STEADY_MEAN_BOUND_PX: f64 = 8.0;
