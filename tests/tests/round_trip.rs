@@ -205,16 +205,6 @@ async fn a_target_pole_set_by_20_3_reaches_clamb_until_it_is_zeroed() {
     let sun = sun_at(80.0, 30.0);
     let image = lambert_sphere(512, 512, 240.2, 260.9, 110.0, sun, 200.0);
     obc.upload_image(3, &image).await.expect("upload completes");
-    let set_pole = |pole: [f32; 3]| pus::tc::Telecommand::SetParameters {
-        values: [
-            pus::params::ParamId::TargetPoleX,
-            pus::params::ParamId::TargetPoleY,
-            pus::params::ParamId::TargetPoleZ,
-        ]
-        .into_iter()
-        .zip(pole.map(pus::params::ParamValue::F32))
-        .collect(),
-    };
     let direct = |pole: Option<[f32; 3]>| {
         Clamb::new(&ClambConfig::default(), 512, 512)
             .unwrap()
@@ -233,7 +223,7 @@ async fn a_target_pole_set_by_20_3_reaches_clamb_until_it_is_zeroed() {
         "the pole changes the fit"
     );
     for (pole, expected) in [(tilted, &with_pole), ([0.0; 3], &without)] {
-        execute_ok(&mut obc, &set_pole(pole)).await;
+        execute_ok(&mut obc, &ProcessRequest::target_pole(pole)).await;
         let result = obc
             .process(ProcessRequest::clamb(3, sun_f32(sun)))
             .await

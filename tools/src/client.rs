@@ -26,6 +26,7 @@ use clamb_core::{BitDepth, GrayImage};
 use pus::ids::{Algorithm, MessageType, Target};
 use pus::image_record::{ImageRecord, ImageRecordHeader, PixelFormat, split_into_parts};
 use pus::packet::RequestId;
+use pus::params::{ParamId, ParamValue};
 use pus::tc::{TcBuilder, Telecommand};
 use pus::time::CucTime;
 use pus::tm::{ParsedTm, TmDecodeError, TmReport, parse_tm};
@@ -145,6 +146,19 @@ impl ProcessRequest {
             target: Target::Didymos,
             sun: [0.0; 3],
             reference_image_id,
+        }
+    }
+
+    /// The 20,3 that tells the IPU the target's spin pole in the camera frame (the
+    /// `target_pole_x/y/z` parameters; all zeros: unknown), for the requests accepted after it.
+    pub fn target_pole(pole: [f32; 3]) -> Telecommand {
+        let ids = [
+            ParamId::TargetPoleX,
+            ParamId::TargetPoleY,
+            ParamId::TargetPoleZ,
+        ];
+        Telecommand::SetParameters {
+            values: ids.into_iter().zip(pole.map(ParamValue::F32)).collect(),
         }
     }
 

@@ -1,8 +1,9 @@
 //! `ipu demo`: the main job on built-in defaults. Starts an IPU in this process (both SpaceWire
 //! links on 127.0.0.1, free ports), renders frames of the paper's close fly-by with their truth,
 //! and acts as the OBC: pings, uploads each frame in large-packet parts over the nominal link,
-//! asks for CLAMB with the frame's sun vector, and prints each 220,1 beside the truth. It ends
-//! with a one-shot housekeeping report.
+//! tells the IPU Didymos' spin pole (20,3, as the GNC knows it from its attitude and the
+//! ephemeris), asks for CLAMB with the frame's sun vector, and prints each 220,1 beside the truth.
+//! It ends with a one-shot housekeeping report.
 
 use std::time::Instant;
 
@@ -49,8 +50,8 @@ async fn demo(args: Args) -> anyhow::Result<()> {
         ping.as_secs_f64() * 1e3
     );
     println!(
-        "\nCLAMB on the close fly-by ({} of {total} frames, 1020 x 1020 8-bit, sun vector from the \
-         scenario):\n",
+        "\nCLAMB on the close fly-by ({} of {total} frames, 1020 x 1020 8-bit, sun vector and spin \
+         pole from the scenario):\n",
         args.frames
     );
     println!(
@@ -82,6 +83,13 @@ async fn demo(args: Args) -> anyhow::Result<()> {
         let upload = Instant::now();
         obc.upload_image(image_id, &frame.image).await?;
         let upload = upload.elapsed();
+        let pole = frame.truth.didymos_pole_camera();
+        obc.execute(
+            &ProcessRequest::target_pole([pole.x, pole.y, pole.z].map(|v| v as f32)),
+            DEFAULT_TIMEOUT,
+        )
+        .await?
+        .into_result()?;
         let sun = frame.truth.sun_camera.map(|v| v as f32);
         let result = obc.process(ProcessRequest::clamb(image_id, sun)).await?;
         let TmReport::Clamb(r) = result.report else {

@@ -24,8 +24,6 @@ use std::time::{Duration, Instant};
 use ipu_service::ServiceConfig;
 use pus::hk::Link;
 use pus::ids::Target;
-use pus::params::{ParamId, ParamValue};
-use pus::tc::Telecommand;
 use pus::time::CucTime;
 use pus::tm::{TmReport, validity};
 use pus::verification::FailureNotice;
@@ -404,13 +402,7 @@ async fn run_loop(
 
         if config.tell_pole && config.algorithm == HilAlgorithm::Clamb {
             let pole = truth.didymos_pole_camera();
-            let set = Telecommand::SetParameters {
-                values: vec![
-                    (ParamId::TargetPoleX, ParamValue::F32(pole.x as f32)),
-                    (ParamId::TargetPoleY, ParamValue::F32(pole.y as f32)),
-                    (ParamId::TargetPoleZ, ParamValue::F32(pole.z as f32)),
-                ],
-            };
+            let set = ProcessRequest::target_pole([pole.x, pole.y, pole.z].map(|v| v as f32));
             let verification = links.execute(&set, false, k).await?;
             if verification.outcome != Outcome::Completed {
                 return Err(HilError::PoleRefused {
