@@ -81,6 +81,15 @@ fn bench(c: &mut Criterion) {
         (sun, Some(Vec3::new(0.0, -0.34, -0.94))),
         &cancel,
     );
+    // The same on a rough limb (its fit RMS 3 px): the cusps size the silhouette, then a refit.
+    bench_one(
+        &mut group,
+        "improved_full_res_pole_rough_limb_1020",
+        &ClambConfig::default(),
+        &render::bite_limb(&image, (480.3, 530.8, 250.0), 3),
+        (sun, Some(Vec3::new(0.0, -0.34, -0.94))),
+        &cancel,
+    );
     group.finish();
     c.bench_function("clamb_new_improved_1020", |b| {
         b.iter(|| Clamb::new(&ClambConfig::default(), 1020, 1020).unwrap())

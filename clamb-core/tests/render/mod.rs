@@ -252,6 +252,21 @@ pub fn set_pixels(image: &GrayImage, pixels: &[(usize, usize)], value: u8) -> Gr
     GrayImage::new(image.width(), image.height(), image.bit_depth(), data).unwrap()
 }
 
+/// `image` with the limb of the disc `(x, y, r)` bitten inwards by up to 4 % of the radius in five
+/// bumps round (pixels set to `background`): a rough limb on a known centre.
+pub fn bite_limb(image: &GrayImage, (cx, cy, r): (f64, f64, f64), background: u8) -> GrayImage {
+    let (w, h) = (image.width(), image.height());
+    let bitten: Vec<(usize, usize)> = (0..w * h)
+        .map(|i| (i % w, i / w))
+        .filter(|&(x, y)| {
+            let (dx, dy) = (x as f64 - cx, y as f64 - cy);
+            let edge = r * (1.0 - 0.02 * (1.0 + (5.0 * dy.atan2(dx)).sin()));
+            (edge..r + 2.0).contains(&dx.hypot(dy))
+        })
+        .collect();
+    set_pixels(image, &bitten, background)
+}
+
 /// `n` distinct seeded pixel positions.
 pub fn random_pixels(width: usize, height: usize, n: usize, seed: u64) -> Vec<(usize, usize)> {
     use rand::Rng;
