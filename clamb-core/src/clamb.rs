@@ -10,7 +10,8 @@
 //!   working image binned to fit a small FFT (`scan_fft_size`), and the result seeds a sub-pixel fit
 //!   of the sun-facing limb at the working resolution ([`crate::limb`]): a circle for a spherical
 //!   body, an ellipse for an oblate one, whose major axis is the equatorial diameter. Radius
-//!   (major axis scaled by mean / equatorial diameter) and range come from that fit, and so does
+//!   (major axis scaled by mean / equatorial diameter) and range come from that fit (from the lit
+//!   area when a free ellipse's limb is rough to more than half a pixel), and so does
 //!   the centre, except that for the ellipse its across-sun coordinate comes from the cusps of
 //!   the lit region ([`crate::limb::CuspLocator`]). Given the body's spin pole in the camera
 //!   frame ([`Clamb::process_with_pole`]), an oblate body's silhouette is known but for its size:
@@ -564,8 +565,16 @@ impl Clamb {
                     pole_used = outline.and(pole);
                     x = fit.x;
                     y = fit.y;
-                    radius = fit.semi_major * body.mean_diameter_m / body.equatorial_diameter_m;
-                    range = f_work * 0.5 * body.equatorial_diameter_m / fit.semi_major;
+                    // Without the pole a rough half-limb cannot size a free ellipse: it cannot
+                    // tell an elongated one from a round one (on the rough fly-by a few fits came
+                    // out 20-35 % small). The lit area, the paper's coarse radius and range, sizes
+                    // the body then.
+                    if rough && outline.is_none() && !body.is_spherical() {
+                        radius = coarse_work;
+                    } else {
+                        radius = fit.semi_major * body.mean_diameter_m / body.equatorial_diameter_m;
+                        range = f_work * 0.5 * body.equatorial_diameter_m / fit.semi_major;
+                    }
                     if let Some(c) = cusps {
                         let (dx, dy) = c.shift_from(x, y);
                         x += dx;
@@ -819,8 +828,8 @@ impl Outline {
 }
 
 /// A limb-fit RMS residual (working pixels) below which the limb is smooth enough for its own
-/// curvature to size the known-pole silhouette: 0.1 px on a rendered ellipsoid, 1 to 11 px on the
-/// rough fly-by body.
+/// curvature to size the silhouette (the known-pole one, or a free ellipse): 0.1 px on a rendered
+/// ellipsoid, 1 to 11 px on the rough fly-by body.
 const SMOOTH_LIMB_RMS: f64 = 0.5;
 
 /// Lit pixels within this many semi-major axes of the limb-fit centre count for the cusps: the
