@@ -77,6 +77,7 @@ async fn demo(args: Args) -> anyhow::Result<()> {
             .collect()
     };
     let mut worst: f64 = 0.0;
+    let mut sum_abs = [0.0f64; 2];
     for (n, &index) in indices.iter().enumerate() {
         let frame = scene.render(index)?;
         let image_id = 1 + (n % 2) as u16;
@@ -102,6 +103,8 @@ async fn demo(args: Args) -> anyhow::Result<()> {
         );
         let err = ex.hypot(ey);
         worst = worst.max(err);
+        sum_abs[0] += ex.abs();
+        sum_abs[1] += ey.abs();
         println!(
             "{:>5} {:>8.2} {:>6.1} | {:>8.1},{:>8.1} {:>8.1},{:>8.1} {:>7.2} | {:>6.1}/{:<6.1} | {:>7.0}/{:<7.0} | {:#06x} {:>8.1} {:>8.1}",
             index,
@@ -126,8 +129,12 @@ async fn demo(args: Args) -> anyhow::Result<()> {
             "frame uploaded"
         );
     }
+    let n = indices.len() as f64;
     println!(
-        "\nworst centre error: {worst:.2} px (the paper's mean was 13.4 px in x, 7.6 px in y)"
+        "\nmean centre error x / y: {:.2} / {:.2} px, worst {worst:.2} px (the paper's fly-by \
+         means: 13.4 / 7.6 px)",
+        sum_abs[0] / n,
+        sum_abs[1] / n
     );
     let hk = obc
         .execute(
