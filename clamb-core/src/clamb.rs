@@ -546,35 +546,41 @@ impl Clamb {
                 ),
                 _ => None,
             };
-            // With the pole the outline is known but for its size, and the cusps are its
-            // extremes across the sun: their half-width gives the size more steadily than the
-            // curvature of a rough half-limb does, and the limb then gives the centre. A limb
-            // that the ellipse fits to a fraction of a pixel sizes itself better than the tapered
-            // cusp tips can (1 to 2 % short on a Lambert ellipsoid).
-            let rough = fit.is_some_and(|f| f.rms > SMOOTH_LIMB_RMS);
-            if let (Some(o), Some(c), true) = (outline, cusps, rough) {
-                let sized = LimbShape::Oriented {
+            // A rough limb (rough to more than half a pixel) cannot size the silhouette by its
+            // curvature; a limb the ellipse fits to a fraction of a pixel can, better than the
+            // tapered cusp tips (1 to 2 % short on a Lambert ellipsoid). Rough, it is sized:
+            // - with the pole, whose silhouette is known but for its size, by the cusps: they are
+            //   its extremes across the sun, so their half-width is its support there;
+            // - without it, by the lit area (the paper's coarse radius): a free ellipse cannot
+            //   tell an elongated outline from a round one on a half-limb (on the rough fly-by a
+            //   few fits came out 20-35 % small); its axis ratio and orientation are kept.
+            // The limb is then refitted for the centre alone.
+            let rough = fit.is_some_and(|f| f.rms > SMOOTH_LIMB_RMS) && !body.is_spherical();
+            let sized = match (fit, outline, cusps) {
+                (Some(_), Some(o), Some(c)) => Some(LimbShape::Oriented {
                     axis_ratio: o.axis_ratio,
                     theta: o.theta,
                     semi_major: Some(o.semi_major_for(c.half_width, c.axis)),
-                };
-                fit = self.limb.refit(&search, sized).or(fit);
+                }),
+                (Some(f), None, _) => Some(LimbShape::Oriented {
+                    axis_ratio: f.semi_minor / f.semi_major,
+                    theta: f.theta,
+                    semi_major: Some(
+                        coarse_work * body.equatorial_diameter_m / body.mean_diameter_m,
+                    ),
+                }),
+                _ => None,
+            };
+            if let (true, Some(shape)) = (rough, sized) {
+                fit = self.limb.refit(&search, shape).or(fit);
             }
             match fit {
                 Some(fit) => {
                     pole_used = outline.and(pole);
                     x = fit.x;
                     y = fit.y;
-                    // Without the pole a rough half-limb cannot size a free ellipse: it cannot
-                    // tell an elongated one from a round one (on the rough fly-by a few fits came
-                    // out 20-35 % small). The lit area, the paper's coarse radius and range, sizes
-                    // the body then.
-                    if rough && outline.is_none() && !body.is_spherical() {
-                        radius = coarse_work;
-                    } else {
-                        radius = fit.semi_major * body.mean_diameter_m / body.equatorial_diameter_m;
-                        range = f_work * 0.5 * body.equatorial_diameter_m / fit.semi_major;
-                    }
+                    radius = fit.semi_major * body.mean_diameter_m / body.equatorial_diameter_m;
+                    range = f_work * 0.5 * body.equatorial_diameter_m / fit.semi_major;
                     if let Some(c) = cusps {
                         let (dx, dy) = c.shift_from(x, y);
                         x += dx;

@@ -41,6 +41,8 @@ pub struct LimbFit {
     /// Semi-major and semi-minor axes (equal for a circle).
     pub semi_major: f64,
     pub semi_minor: f64,
+    /// Angle of the major axis from the image x axis, rad (0 for a circle).
+    pub theta: f64,
     /// Edge points kept after outlier rejection, and found in total.
     pub points_used: usize,
     pub points_found: usize,
@@ -507,12 +509,13 @@ impl LimbFitter {
             if used < MIN_POINTS {
                 return None;
             }
-            let (x, y, semi_major, semi_minor) = fit.geometry();
+            let (x, y, semi_major, semi_minor, theta) = fit.geometry();
             result = Some(LimbFit {
                 x,
                 y,
                 semi_major,
                 semi_minor,
+                theta,
                 points_used: used,
                 points_found: found,
                 rms: (sum2 / used as f64).sqrt(),
@@ -784,10 +787,10 @@ impl Fitted {
         }
     }
 
-    fn geometry(&self) -> (f64, f64, f64, f64) {
+    fn geometry(&self) -> (f64, f64, f64, f64, f64) {
         match *self {
-            Fitted::Circle { x, y, r } => (x, y, r, r),
-            Fitted::Ellipse(e) => (e.x, e.y, e.a, e.q * e.a),
+            Fitted::Circle { x, y, r } => (x, y, r, r, 0.0),
+            Fitted::Ellipse(e) => (e.x, e.y, e.a, e.q * e.a, e.theta),
         }
     }
 }
