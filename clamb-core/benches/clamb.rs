@@ -81,15 +81,25 @@ fn bench(c: &mut Criterion) {
         (sun, Some(Vec3::new(0.0, -0.34, -0.94))),
         &cancel,
     );
-    // The same on a rough limb (its fit RMS 3 px): the cusps size the silhouette, then a refit.
-    bench_one(
-        &mut group,
-        "improved_full_res_pole_rough_limb_1020",
-        &ClambConfig::default(),
-        &render::bite_limb(&image, (480.3, 530.8, 250.0), 3),
-        (sun, Some(Vec3::new(0.0, -0.34, -0.94))),
-        &cancel,
-    );
+    // On a rough limb (its fit RMS 3 px) the silhouette is sized by the cusps (pole told) or the
+    // lit area (no pole), then the limb is refitted.
+    let rough = render::bite_limb(&image, (480.3, 530.8, 250.0), 3);
+    for (name, pole) in [
+        (
+            "improved_full_res_pole_rough_limb_1020",
+            Some(Vec3::new(0.0, -0.34, -0.94)),
+        ),
+        ("improved_full_res_ellipse_rough_limb_1020", None),
+    ] {
+        bench_one(
+            &mut group,
+            name,
+            &ClambConfig::default(),
+            &rough,
+            (sun, pole),
+            &cancel,
+        );
+    }
     group.finish();
     c.bench_function("clamb_new_improved_1020", |b| {
         b.iter(|| Clamb::new(&ClambConfig::default(), 1020, 1020).unwrap())

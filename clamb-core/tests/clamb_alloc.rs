@@ -133,27 +133,30 @@ fn frames_allocate_nothing_and_peak_heap_is_bounded() {
         }
     }
 
-    // Didymos told its pole, on a rough limb: the limb fit's RMS is 3.3 px (measured), so the
-    // cusps size the silhouette and the limb is refitted; that path reuses the fitter's buffers.
+    // Didymos on a rough limb (the limb fit's RMS is 3.3 px, measured), so the silhouette is
+    // sized by the cusps (pole told) or the lit area (no pole) and the limb is refitted; that
+    // path reuses the fitter's buffers.
     let rough = render::bite_limb(&image, (480.3, 530.8, 220.0), 3);
-    let pole = Some(clamb_core::Vec3::new(0.0, -0.34, -0.94));
-    let mut clamb = Clamb::new(&ClambConfig::default(), 1020, 1020).unwrap();
-    let first = clamb
-        .process_with_pole(&rough, Some(sun), pole, &cancel)
-        .unwrap();
-    let (second, _, frame_allocations) = measure(|| {
-        clamb
+    for pole in [Some(clamb_core::Vec3::new(0.0, -0.6, -0.8)), None] {
+        let mut clamb = Clamb::new(&ClambConfig::default(), 1020, 1020).unwrap();
+        let first = clamb
             .process_with_pole(&rough, Some(sun), pole, &cancel)
-            .unwrap()
-    });
-    println!(
-        "rough limb, pole told: allocations per frame {frame_allocations}, centre ({:.2}, {:.2})",
-        second.centre_x, second.centre_y
-    );
-    assert!(second.pole.is_some());
-    assert_eq!(
-        frame_allocations, 0,
-        "rough limb, pole told: a frame allocated"
-    );
-    assert_eq!(first.centre_x, second.centre_x, "rough limb: deterministic");
+            .unwrap();
+        let (second, _, frame_allocations) = measure(|| {
+            clamb
+                .process_with_pole(&rough, Some(sun), pole, &cancel)
+                .unwrap()
+        });
+        println!(
+            "rough limb, pole {pole:?}: allocations per frame {frame_allocations}, centre \
+             ({:.2}, {:.2})",
+            second.centre_x, second.centre_y
+        );
+        assert_eq!(second.pole, pole);
+        assert_eq!(
+            frame_allocations, 0,
+            "rough limb, pole {pole:?}: a frame allocated"
+        );
+        assert_eq!(first.centre_x, second.centre_x, "rough limb: deterministic");
+    }
 }
