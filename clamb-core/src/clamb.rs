@@ -36,7 +36,7 @@ use crate::correlate::{CorrelationEngine, SearchWindow};
 use crate::distortion::BrownConrady;
 use crate::geometry::Vec3;
 use crate::image::GrayImage;
-use crate::limb::{CuspLocator, LimbFitter, LimbSearch, LimbShape};
+use crate::limb::{CuspLocator, Cusps, LimbFit, LimbFitter, LimbSearch, LimbShape};
 use crate::peak::best_radius;
 use crate::preprocess::{
     OPENING_SCRATCH_ROWS, bad_pixel_replacements, bin_into, calibrate_bin_into, open3x3,
@@ -508,79 +508,27 @@ impl Clamb {
                 min_incidence: self.config.limb_min_incidence,
                 bright_threshold: threshold,
             };
-            // An oblate spheroid of equatorial diameter D and mean (volume-equivalent) diameter d
-            // has polar / equatorial = (d / D)^3; its silhouette's axis ratio lies between that
-            // (equator-on) and 1 (pole-on).
-            let polar_ratio = (body.mean_diameter_m / body.equatorial_diameter_m).powi(3);
-            let outline = pole
-                .filter(|_| !body.is_spherical())
-                .map(|p| Outline::of_spheroid(p, polar_ratio));
-            let shape = match outline {
-                _ if body.is_spherical() => LimbShape::Circle,
-                None => LimbShape::Ellipse {
-                    min_axis_ratio: polar_ratio,
-                },
-                Some(o) => LimbShape::Oriented {
-                    axis_ratio: o.axis_ratio,
-                    theta: o.theta,
-                    semi_major: None,
-                },
+            let fitted = if body.is_spherical() {
+                self.limb
+                    .fit(
+                        &self.work,
+                        self.work_width,
+                        self.work_height,
+                        &search,
+                        LimbShape::Circle,
+                    )
+                    .map(|fit| (fit, None))
+            } else {
+                self.fit_oblate_limb(&search, (sun.x, sun.y), pole, coarse_work, threshold)
             };
-            let mut fit = self.limb.fit(
-                &self.work,
-                self.work_width,
-                self.work_height,
-                &search,
-                shape,
-            );
-            // The ellipse's across-sun centre is its weak coordinate; the cusps fix it.
-            let cusps = match fit {
-                Some(f) if !body.is_spherical() => self.cusps.locate(
-                    &self.work,
-                    self.work_width,
-                    self.work_height,
-                    (f.x, f.y),
-                    CUSP_REACH * f.semi_major,
-                    (sun.x, sun.y),
-                    threshold,
-                ),
-                _ => None,
-            };
-            // A rough limb (rough to more than half a pixel) cannot size the silhouette by its
-            // curvature; a limb the ellipse fits to a fraction of a pixel can, better than the
-            // tapered cusp tips (1 to 2 % short on a Lambert ellipsoid). Rough, it is sized:
-            // - with the pole, whose silhouette is known but for its size, by the cusps: they are
-            //   its extremes across the sun, so their half-width is its support there;
-            // - without it, by the lit area (the paper's coarse radius): a free ellipse cannot
-            //   tell an elongated outline from a round one on a half-limb (on the rough fly-by a
-            //   few fits came out 20-35 % small); its axis ratio and orientation are kept.
-            // The limb is then refitted for the centre alone.
-            let rough = fit.is_some_and(|f| f.rms > SMOOTH_LIMB_RMS) && !body.is_spherical();
-            let sized = match (fit, outline, cusps) {
-                (Some(_), Some(o), Some(c)) => Some(LimbShape::Oriented {
-                    axis_ratio: o.axis_ratio,
-                    theta: o.theta,
-                    semi_major: Some(o.semi_major_for(c.half_width, c.axis)),
-                }),
-                (Some(f), None, _) => Some(LimbShape::Oriented {
-                    axis_ratio: f.semi_minor / f.semi_major,
-                    theta: f.theta,
-                    semi_major: Some(
-                        coarse_work * body.equatorial_diameter_m / body.mean_diameter_m,
-                    ),
-                }),
-                _ => None,
-            };
-            if let (true, Some(shape)) = (rough, sized) {
-                fit = self.limb.refit(&search, shape).or(fit);
-            }
-            match fit {
-                Some(fit) => {
-                    pole_used = outline.and(pole);
+            match fitted {
+                Some((fit, cusps)) => {
+                    pole_used = pole.filter(|_| !body.is_spherical());
                     x = fit.x;
                     y = fit.y;
                     radius = fit.semi_major * body.mean_diameter_m / body.equatorial_diameter_m;
                     range = f_work * 0.5 * body.equatorial_diameter_m / fit.semi_major;
+                    // The ellipse's across-sun centre is its weak coordinate; the cusps fix it.
                     if let Some(c) = cusps {
                         let (dx, dy) = c.shift_from(x, y);
                         x += dx;
@@ -640,6 +588,66 @@ impl Clamb {
             scan_binning: scan_binning as u32,
             lit_pixels: lit.count,
         })
+    }
+
+    /// Improved mode, oblate body: fits the sun-facing limb with the silhouette `pole` implies
+    /// (when given) or a free ellipse of bounded axis ratio, and finds the cusps of the lit
+    /// region. `None` when the limb fit fails.
+    ///
+    /// A limb the ellipse fits to a fraction of a pixel sizes the silhouette by its curvature,
+    /// better than the tapered cusp tips do (1 to 2 % short on a Lambert ellipsoid). A rougher
+    /// limb cannot, and the silhouette is sized again, then refitted for the centre alone:
+    /// - with the pole, whose silhouette is known but for its size, by the cusps: they are its
+    ///   extremes across the sun, so their half-width is its support there;
+    /// - without it, by the lit area (the paper's coarse radius): a free ellipse cannot tell an
+    ///   elongated outline from a round one on a half-limb (on the rough fly-by a few fits came
+    ///   out 20-35 % small); its axis ratio and orientation are kept.
+    fn fit_oblate_limb(
+        &mut self,
+        search: &LimbSearch,
+        image_sun: (f64, f64),
+        pole: Option<Vec3>,
+        coarse_work: f64,
+        threshold: f32,
+    ) -> Option<(LimbFit, Option<Cusps>)> {
+        let body = self.config.body();
+        // An oblate spheroid of equatorial diameter D and mean (volume-equivalent) diameter d
+        // has polar / equatorial = (d / D)^3; its silhouette's axis ratio lies between that
+        // (equator-on) and 1 (pole-on).
+        let polar_ratio = (body.mean_diameter_m / body.equatorial_diameter_m).powi(3);
+        let outline = pole.map(|p| Outline::of_spheroid(p, polar_ratio));
+        let shape = outline.map_or(
+            LimbShape::Ellipse {
+                min_axis_ratio: polar_ratio,
+            },
+            |o| o.shape(None),
+        );
+        let (w, h) = (self.work_width, self.work_height);
+        let fit = self.limb.fit(&self.work, w, h, search, shape)?;
+        let cusps = self.cusps.locate(
+            &self.work,
+            w,
+            h,
+            (fit.x, fit.y),
+            CUSP_REACH * fit.semi_major,
+            image_sun,
+            threshold,
+        );
+        if fit.rms <= SMOOTH_LIMB_RMS {
+            return Some((fit, cusps));
+        }
+        let sized = match outline {
+            Some(o) => cusps.map(|c| o.shape(Some(o.semi_major_for(c.half_width, c.axis)))),
+            None => Some(LimbShape::Oriented {
+                axis_ratio: fit.semi_minor / fit.semi_major,
+                theta: fit.theta,
+                semi_major: Some(coarse_work * body.equatorial_diameter_m / body.mean_diameter_m),
+            }),
+        };
+        let fit = sized
+            .and_then(|shape| self.limb.refit(search, shape))
+            .unwrap_or(fit);
+        Some((fit, cusps))
     }
 
     /// The smallest integer binning of the working image whose scan image and largest template
@@ -820,6 +828,15 @@ impl Outline {
         Self {
             axis_ratio: (1.0 - (1.0 - polar_ratio * polar_ratio) * tilt2).sqrt(),
             theta: pole.y.atan2(pole.x) + std::f64::consts::FRAC_PI_2,
+        }
+    }
+
+    /// The limb shape of this silhouette, of the given semi-major axis (or fitted).
+    fn shape(&self, semi_major: Option<f64>) -> LimbShape {
+        LimbShape::Oriented {
+            axis_ratio: self.axis_ratio,
+            theta: self.theta,
+            semi_major,
         }
     }
 

@@ -454,16 +454,12 @@ impl LimbFitter {
                     .push((search.x + rho * cos, search.y + rho * sin));
             }
         }
-        self.fit_points(search, shape)
+        self.refit(search, shape)
     }
 
-    /// Fits `shape` again to the edge points of the last [`fit`](Self::fit) (same search).
+    /// Fits `shape` to the edge points of the last [`fit`](Self::fit) (same search), rejecting
+    /// outliers.
     pub fn refit(&mut self, search: &LimbSearch, shape: LimbShape) -> Option<LimbFit> {
-        self.fit_points(search, shape)
-    }
-
-    /// Fits `shape` to the edge points found, rejecting outliers.
-    fn fit_points(&mut self, search: &LimbSearch, shape: LimbShape) -> Option<LimbFit> {
         let found = self.points.len();
         if found < MIN_POINTS {
             return None;
@@ -837,9 +833,7 @@ mod tests {
 
     /// A uniformly bright, axis-aligned elliptic disc.
     fn disc(w: usize, h: usize, cx: f64, cy: f64, a: f64, b: f64) -> Vec<f32> {
-        coverage(w, h, cx, cy, |dx, dy| {
-            (dx / a).powi(2) + (dy / b).powi(2) <= 1.0
-        })
+        coverage(w, h, cx, cy, in_tilted_ellipse(a, b, 0.0))
     }
 
     fn search(x: f64, y: f64, radius: f64) -> LimbSearch {
