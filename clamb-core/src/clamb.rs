@@ -600,8 +600,8 @@ impl Clamb {
     /// - with the pole, whose silhouette is known but for its size, by the cusps: they are its
     ///   extremes across the sun, so their half-width is its support there;
     /// - without it, by the lit area (the paper's coarse radius): a free ellipse cannot tell an
-    ///   elongated outline from a round one on a half-limb (on the rough fly-by a few fits came
-    ///   out 20-35 % small); its axis ratio and orientation are kept.
+    ///   elongated outline from a round one on a half-limb (on the rough fly-by 14 of 100 fits
+    ///   came out 18-33 % small); its axis ratio and orientation are kept.
     fn fit_oblate_limb(
         &mut self,
         search: &LimbSearch,

@@ -519,6 +519,35 @@ mod tests {
     }
 
     #[test]
+    fn didymos_at_the_default_grid_keeps_the_proportions_and_its_equator_is_round_to_a_few_percent()
+    {
+        // The mesh the scenes render (`--nocapture` prints the figures docs/campaign.md quotes).
+        let mesh = ShapeConfig::didymos().build().unwrap();
+        let [x, y, z] = mesh.extents();
+        assert!((x / y - 851.0 / 849.0).abs() < 1e-3 && (z / x - 620.0 / 851.0).abs() < 1e-3);
+        // Equatorial half-widths (support along the equator, both ways) every 15 deg.
+        let widths: Vec<f64> = (0..24)
+            .map(|k| {
+                let (s, c) = (k as f64 * 15f64.to_radians()).sin_cos();
+                mesh.vertices
+                    .iter()
+                    .map(|v| v.x * c + v.y * s)
+                    .fold(f64::MIN, f64::max)
+            })
+            .collect();
+        let (lo, hi) = widths
+            .iter()
+            .fold((f64::MAX, f64::MIN), |(a, b), &w| (a.min(w), b.max(w)));
+        println!(
+            "Didymos mesh: extents {x:.0} x {y:.0} x {z:.0} m, volume-equivalent radius {:.1} m, \
+             equatorial half-widths {lo:.0}-{hi:.0} m",
+            mesh.volume_equivalent_radius()
+        );
+        // A spinning top, not an elongated body: the old degree-2 roughening spread them 400-469 m.
+        assert!(hi / lo < 1.1, "{lo} {hi}");
+    }
+
+    #[test]
     fn same_seed_same_shape_other_seed_other_shape() {
         let mut config = ShapeConfig::dimorphos();
         config.grid = [32, 64];
