@@ -81,7 +81,7 @@ fn bench(c: &mut Criterion) {
         (sun, Some(Vec3::new(0.0, -0.34, -0.94))),
         &cancel,
     );
-    // On a rough limb (its fit RMS 3 px) the silhouette is sized by the cusps (pole told) or the
+    // On a rough limb (as in tests/clamb_alloc.rs) the silhouette is sized by the cusps (pole told) or the
     // lit area (no pole), then the limb is refitted.
     let rough = render::bite_limb(&image, (480.3, 530.8, 250.0), 3);
     for (name, pole) in [

@@ -851,8 +851,9 @@ impl Outline {
 }
 
 /// A limb-fit RMS residual (working pixels) below which the limb is smooth enough for its own
-/// curvature to size the silhouette (the known-pole one, or a free ellipse): 0.1 px on a rendered
-/// ellipsoid, 1 to 11 px on the rough fly-by body.
+/// curvature to size the silhouette (the known-pole one, or a free ellipse). Measured with a
+/// temporary print of `LimbFit::rms` (the report does not carry it): about 0.1 px on the rendered
+/// ellipsoids of tests/clamb_oblate.rs, 1 to 11 px on the rough fly-by frames.
 const SMOOTH_LIMB_RMS: f64 = 0.5;
 
 /// Lit pixels within this many semi-major axes of the limb-fit centre count for the cusps: the

@@ -133,7 +133,7 @@ fn frames_allocate_nothing_and_peak_heap_is_bounded() {
         }
     }
 
-    // Didymos on a rough limb (the limb fit's RMS is 3.3 px, measured), so the silhouette is
+    // Didymos on a rough limb (its fit RMS was 3.3 px in a temporary print), so the silhouette is
     // sized by the cusps (pole told) or the lit area (no pole) and the limb is refitted; that
     // path reuses the fitter's buffers.
     let rough = render::bite_limb(&image, (480.3, 530.8, 220.0), 3);
