@@ -595,8 +595,9 @@ impl Clamb {
     /// region. `None` when the limb fit fails.
     ///
     /// A limb the ellipse fits to a fraction of a pixel sizes the silhouette by its curvature,
-    /// better than the tapered cusp tips do (1 to 2 % short on a Lambert ellipsoid). A rougher
-    /// limb cannot, and the silhouette is sized again, then refitted for the centre alone:
+    /// better than the tapered cusp tips do (1.7 % short on Lambert ellipsoids, see the width
+    /// tail in [`crate::limb`]). A rougher limb cannot, and the silhouette is sized again, then
+    /// refitted for the centre alone:
     /// - with the pole, whose silhouette is known but for its size, by the cusps: they are its
     ///   extremes across the sun, so their half-width is its support there;
     /// - without it, by the lit area (the paper's coarse radius): a free ellipse cannot tell an

@@ -110,7 +110,7 @@ const CUSP_QUANTILE: f64 = 0.002;
 /// The same for the half-width, which wants the tips' true reach: the tips taper (Lambert
 /// brightness falls to zero at the terminator). On the Lambert ellipsoids of tests/clamb_oblate.rs,
 /// sized by the cusps alone (measured with the smoothness switch disabled), a 0.2 % tail left the
-/// widths about 3.5 % short, a 0.05 % tail about 1.5 %.
+/// ranges 3.3 % long (the widths as much short), a 0.05 % tail 1.7 %.
 const CUSP_WIDTH_QUANTILE: f64 = 0.0005;
 
 impl CuspLocator {
