@@ -37,7 +37,7 @@ use crate::correlate::{CorrelationEngine, CorrelationPeak, SearchWindow};
 use crate::distortion::BrownConrady;
 use crate::geometry::Vec3;
 use crate::image::GrayImage;
-use crate::limb::{BodyLimbFitter, LimbSearch};
+use crate::limb::{BodyLimb, BodyLimbFitter, LimbSearch, LimbSizing};
 use crate::peak::best_radius;
 use crate::preprocess::{
     OPENING_SCRATCH_ROWS, bad_pixel_replacements, bin_into, calibrate_bin_into, open3x3,
@@ -130,6 +130,29 @@ pub struct ClambReport {
     pub scan_binning: u32,
     /// Bright pixels counted (working resolution).
     pub lit_pixels: u32,
+    /// How good the centre and range are (TM 220,1 revision 1.1): the improved chain's limb fit
+    /// computes it; `None` in the paper chain and when the limb fit fell back.
+    pub quality: Option<ClambQuality>,
+}
+
+/// The uncertainty of a CLAMB measurement, in the report's units (full-resolution pixels,
+/// metres). The sigmas are the limb fit's covariance (scaled by its residuals and their
+/// correlation along the limb) plus the model-error floors of [`ClambConfig`], which the
+/// campaign calibrates (`ipu campaign` reports how often the error lies within 1, 2, 3 sigma).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ClambQuality {
+    /// 1-sigma uncertainty of the centre's x, pixels.
+    pub sigma_x_px: f64,
+    /// 1-sigma uncertainty of the centre's y, pixels.
+    pub sigma_y_px: f64,
+    /// 1-sigma uncertainty of the apparent range, metres.
+    pub sigma_range_m: f64,
+    /// RMS residual of the limb points the fit kept, pixels.
+    pub limb_rms_px: f64,
+    /// Fraction (0..1) of the expected lit limb's directions whose edge point the fit used.
+    pub limb_coverage: f64,
+    /// What set the silhouette's size, and so the range.
+    pub sizing: LimbSizing,
 }
 
 impl ClambReport {
@@ -464,6 +487,7 @@ impl Clamb {
         flags |= scan.flags;
         let mut estimate = self.correlation_estimate(&scan, coarse_work);
         let mut pole_used = None;
+        let mut quality = None;
         if self.config.mode == ClambMode::Improved {
             match self.limb_estimate(
                 &estimate,
@@ -473,9 +497,10 @@ impl Clamb {
                 coarse_work,
                 threshold,
             ) {
-                Some((limb_estimate, limb_pole)) => {
+                Some((limb_estimate, limb)) => {
+                    quality = Some(self.quality(&limb, &limb_estimate, light.sun));
                     estimate = limb_estimate;
-                    pole_used = limb_pole;
+                    pole_used = limb.pole;
                 }
                 None => flags |= ClambFlags::LIMB_FALLBACK,
             }
@@ -504,6 +529,7 @@ impl Clamb {
             binning: self.binning as u32,
             scan_binning: scan.binning as u32,
             lit_pixels: lit.count,
+            quality,
         })
     }
 
@@ -720,8 +746,8 @@ impl Clamb {
 
     /// Improved chain: the limb fit around the correlation's estimate `seed` (see
     /// [`BodyLimbFitter::fit`]) gives the centre, the radius (the fitted major axis scaled by
-    /// mean / equatorial diameter) and the range; also returns the pole the fit used. `None`
-    /// when the limb fit fails.
+    /// mean / equatorial diameter) and the range; also returns the limb. `None` when the limb
+    /// fit fails.
     fn limb_estimate(
         &mut self,
         seed: &Estimate,
@@ -730,7 +756,7 @@ impl Clamb {
         pole: Option<Vec3>,
         coarse_work: f64,
         threshold: f32,
-    ) -> Option<(Estimate, Option<Vec3>)> {
+    ) -> Option<(Estimate, BodyLimb)> {
         let sb = scan_binning as f64;
         let radius = seed.radius;
         let search = LimbSearch {
@@ -761,7 +787,49 @@ impl Clamb {
             radius: semi_major * body.mean_diameter_m / body.equatorial_diameter_m,
             range: self.working_focal_length() * 0.5 * body.equatorial_diameter_m / semi_major,
         };
-        Some((estimate, limb.pole))
+        Some((estimate, limb))
+    }
+
+    /// The uncertainty of the limb estimate `e` in the report's units: the fit's covariance
+    /// (working pixels, scaled to full resolution) with the model-error floors added in
+    /// quadrature. The range's own part is the semi-major axis' relative variance when the
+    /// curvature sized the silhouette; sized by the cusps, it is the floor alone; sized by the
+    /// lit area, the lit area's own uncertainty is added, to the range and to the centre along
+    /// the image `sun` direction.
+    fn quality(&self, limb: &BodyLimb, e: &Estimate, sun: Vec3) -> ClambQuality {
+        let c = &self.config;
+        let b = self.binning as f64;
+        let radius = e.radius * b;
+        let fit = &limb.fit;
+        let (along_sun, lit_area_range) = match limb.sizing {
+            LimbSizing::LitArea => (c.lit_area_centre_sigma * radius, c.lit_area_range_sigma),
+            LimbSizing::Curvature | LimbSizing::Cusps => (0.0, 0.0),
+        };
+        let image_sun = sun.x.hypot(sun.y);
+        let (ux, uy) = if image_sun > 0.0 {
+            (sun.x / image_sun, sun.y / image_sun)
+        } else {
+            (0.0, 0.0)
+        };
+        let floor = c.centre_sigma_floor * radius;
+        let sigma = |variance: f64, u: f64| {
+            (variance * b * b + floor * floor + (along_sun * u).powi(2)).sqrt()
+        };
+        let relative_size = match (limb.sizing, fit.semi_major_variance) {
+            (LimbSizing::Curvature, Some(v)) => v / (fit.semi_major * fit.semi_major),
+            _ => 0.0,
+        };
+        let range_floor = c.range_sigma_floor;
+        ClambQuality {
+            sigma_x_px: sigma(fit.centre_covariance[0][0], ux),
+            sigma_y_px: sigma(fit.centre_covariance[1][1], uy),
+            sigma_range_m: e.range
+                * (relative_size + range_floor * range_floor + lit_area_range * lit_area_range)
+                    .sqrt(),
+            limb_rms_px: fit.rms * b,
+            limb_coverage: fit.points_used as f64 / fit.rays.max(1) as f64,
+            sizing: limb.sizing,
+        }
     }
 
     /// The flags the estimate's placement raises: the disc extends outside the image, or the

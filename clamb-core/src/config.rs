@@ -196,6 +196,18 @@ pub struct ClambConfig {
     pub didymos: BodyConfig,
     /// Dimorphos' size (default [`BodyConfig::DIMORPHOS`]).
     pub dimorphos: BodyConfig,
+    /// Improved chain: the centre's model-error floor, a fraction of the radius, added in
+    /// quadrature to the limb fit's own sigma (what the fit's residuals cannot show: the body's
+    /// shape against the model). Calibrated by `ipu campaign`; see the README for the command.
+    pub centre_sigma_floor: f64,
+    /// Improved chain: the range's model-error floor, a fraction of the range.
+    pub range_sigma_floor: f64,
+    /// Improved chain, a rough oblate body of unknown pole, sized by its lit area: the centre's
+    /// added uncertainty along the image sun direction, a fraction of the radius (the lit
+    /// area's bias moves the fitted outline along the sun).
+    pub lit_area_centre_sigma: f64,
+    /// The same case: the range's added uncertainty, a fraction of the range.
+    pub lit_area_range_sigma: f64,
 }
 
 impl Default for ClambConfig {
@@ -217,6 +229,15 @@ impl Default for ClambConfig {
             camera: CameraConfig::default(),
             didymos: BodyConfig::DIDYMOS,
             dimorphos: BodyConfig::DIMORPHOS,
+            // Calibrated on the 1000-frame fly-by told the pole (README, "The uncertainty"):
+            // 1-sigma holds about 70 % of the valid centre errors per axis and of the range errors.
+            centre_sigma_floor: 0.013,
+            range_sigma_floor: 0.012,
+            // Calibrated on the same fly-by without the pole: 1-sigma holds about 70 % of the
+            // range errors; the centre's, biased along the sun, are 35 % / 85 % / 98 % within 1 /
+            // 2 / 3 sigma (a bias is not Gaussian; see the README).
+            lit_area_centre_sigma: 0.07,
+            lit_area_range_sigma: 0.065,
         }
     }
 }
@@ -409,6 +430,14 @@ impl ClambConfig {
         )?;
         let w = self.limb_min_incidence;
         check("limb_min_incidence", w, w > 0.0 && w < 1.0, "0 < w < 1")?;
+        for (name, floor) in [
+            ("centre_sigma_floor", self.centre_sigma_floor),
+            ("range_sigma_floor", self.range_sigma_floor),
+            ("lit_area_centre_sigma", self.lit_area_centre_sigma),
+            ("lit_area_range_sigma", self.lit_area_range_sigma),
+        ] {
+            check(name, floor, (0.0..1.0).contains(&floor), "0 <= f < 1")?;
+        }
         let fov = self.camera.fov_deg;
         check(
             "camera.fov_deg",

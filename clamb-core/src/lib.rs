@@ -30,7 +30,7 @@ pub mod template;
 
 pub use calibration::Calibration;
 pub use cancel::CancelToken;
-pub use clamb::{Clamb, ClambError, ClambFlags, ClambReport};
+pub use clamb::{Clamb, ClambError, ClambFlags, ClambQuality, ClambReport};
 pub use config::{ClambConfig, ClambMode, ConfigError};
 pub use geometry::Vec3;
 pub use image::{BitDepth, GrayImage, ImageError};

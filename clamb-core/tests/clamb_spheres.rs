@@ -4,9 +4,9 @@
 
 mod render;
 
-use clamb_core::ClambFlags;
 use clamb_core::config::BodyConfig;
 use clamb_core::{Calibration, CancelToken, Clamb, ClambConfig, ClambMode, Vec3};
+use clamb_core::{ClambFlags, ClambQuality};
 use render::{ImageSphere, Noise, random_pixels, render_ortho, set_pixels, sun_from};
 
 const SIZE: usize = 1020;
@@ -125,7 +125,7 @@ fn sphere_config(mode: ClambMode) -> ClambConfig {
     }
 }
 
-fn run(mode: ClambMode) -> Vec<(f64, f64, f64, ClambFlags)> {
+fn run(mode: ClambMode) -> Vec<(f64, f64, f64, ClambFlags, Option<ClambQuality>)> {
     let config = sphere_config(mode);
     let mut out = Vec::new();
     for (i, case) in CASES.iter().enumerate() {
@@ -154,7 +154,7 @@ fn run(mode: ClambMode) -> Vec<(f64, f64, f64, ClambFlags)> {
             report.scan_binning
         );
         assert!(report.valid(), "flags {:#06x}", report.flags);
-        out.push((ex, ey, er, report.flags));
+        out.push((ex, ey, er, report.flags, report.quality));
     }
     out
 }
@@ -162,7 +162,23 @@ fn run(mode: ClambMode) -> Vec<(f64, f64, f64, ClambFlags)> {
 #[test]
 fn improved_chain_on_spheres_within_a_quarter_pixel() {
     let results = run(ClambMode::Improved);
-    for ((ex, ey, er, flags_set), case) in results.iter().zip(&CASES) {
+    for ((ex, ey, er, flags_set, quality), case) in results.iter().zip(&CASES) {
+        // TM 220,1 revision 1.1: the limb fit says how good it is; a fallback computes nothing.
+        assert_eq!(
+            quality.is_some(),
+            !flags_set.contains(ClambFlags::LIMB_FALLBACK)
+        );
+        if let Some(q) = quality {
+            // A clean sphere's lit limb: every searched direction gives an edge point, sharp
+            // to a small fraction of a pixel, and the error lies well within the sigma.
+            assert!(q.limb_coverage > 0.9, "{q:?} at phase {}", case.phase);
+            assert!(q.limb_rms_px < 0.2, "{q:?}");
+            assert!(ex.abs() < 3.0 * q.sigma_x_px && ey.abs() < 3.0 * q.sigma_y_px);
+            assert!(
+                q.sigma_range_m > 0.0 && q.sigma_range_m.is_finite(),
+                "{q:?}"
+            );
+        }
         if case.phase >= 25.0 {
             assert!(!flags_set.contains(ClambFlags::LIMB_FALLBACK));
             assert!(
@@ -187,7 +203,9 @@ fn improved_chain_on_spheres_within_a_quarter_pixel() {
 #[test]
 fn paper_chain_on_spheres() {
     let results = run(ClambMode::Paper);
-    for ((ex, ey, er, _), case) in results.iter().zip(&CASES) {
+    for ((ex, ey, er, _, quality), case) in results.iter().zip(&CASES) {
+        // The paper chain computes no uncertainty (NaN in TM 220,1 revision 1.1).
+        assert!(quality.is_none());
         // The paper's chain: quadratic radius fit over +-25 % in 9 steps; the centre follows the
         // radius error along the sun direction.
         assert!(

@@ -145,16 +145,33 @@ pub fn tm_report(
 ) -> TmReport {
     let validity = validity(report, settings);
     match report {
-        IpswReport::Clamb(r) => TmReport::Clamb(pus::tm::ClambReport {
-            image_id,
-            validity,
-            centre: [r.centre_x as f32, r.centre_y as f32],
-            radius: r.radius_px as f32,
-            coarse_radius: r.coarse_radius_px as f32,
-            apparent_range_m: r.range_m as f32,
-            peak_correlation: r.peak_correlation as f32,
-            processing_time_us: micros(r.elapsed),
-        }),
+        IpswReport::Clamb(r) => {
+            let [sigma_x, sigma_y, sigma_range, limb_rms, limb_coverage] =
+                r.quality.map_or(pus::tm::ClambReport::NO_QUALITY, |q| {
+                    [
+                        q.sigma_x_px,
+                        q.sigma_y_px,
+                        q.sigma_range_m,
+                        q.limb_rms_px,
+                        q.limb_coverage,
+                    ]
+                    .map(|v| v as f32)
+                });
+            TmReport::Clamb(pus::tm::ClambReport {
+                image_id,
+                validity,
+                centre: [r.centre_x as f32, r.centre_y as f32],
+                radius: r.radius_px as f32,
+                coarse_radius: r.coarse_radius_px as f32,
+                apparent_range_m: r.range_m as f32,
+                peak_correlation: r.peak_correlation as f32,
+                processing_time_us: micros(r.elapsed),
+                centre_sigma: [sigma_x, sigma_y],
+                range_sigma_m: sigma_range,
+                limb_rms_px: limb_rms,
+                limb_coverage,
+            })
+        }
         IpswReport::Cob(r) => TmReport::CentreOfBrightness(pus::tm::CobReport {
             image_id,
             validity,

@@ -528,6 +528,13 @@ mod tests {
         assert_eq!(c.apparent_range_m, f32_of(&n, "apparent_range"));
         assert_eq!(c.peak_correlation, f32_of(&n, "peak_correlation"));
         assert_eq!(c.processing_time_us, uint_of(&n, "processing_time"));
+        assert_eq!(
+            c.centre_sigma,
+            [f32_of(&n, "centre_sigma_x"), f32_of(&n, "centre_sigma_y")]
+        );
+        assert_eq!(c.range_sigma_m, f32_of(&n, "range_sigma"));
+        assert_eq!(c.limb_rms_px, f32_of(&n, "limb_rms"));
+        assert_eq!(c.limb_coverage, f32_of(&n, "limb_coverage"));
 
         let (bytes, n) = named(TmReport::layout(MessageType::COB_REPORT));
         let TmReport::CentreOfBrightness(c) =

@@ -102,6 +102,21 @@ pub struct ClambReport {
     pub peak_correlation: f32,
     /// Run time of the algorithm.
     pub processing_time_us: u32,
+    /// Revision 1.1: the centre's 1-sigma uncertainty (x, y) in pixels; NaN when not computed.
+    pub centre_sigma: [f32; 2],
+    /// Revision 1.1: the apparent range's 1-sigma uncertainty (m); NaN when not computed.
+    pub range_sigma_m: f32,
+    /// Revision 1.1: RMS residual of the limb fit (px); NaN when not computed.
+    pub limb_rms_px: f32,
+    /// Revision 1.1: fraction (0..1) of the expected lit limb that the fit used; NaN when not
+    /// computed.
+    pub limb_coverage: f32,
+}
+
+impl ClambReport {
+    /// The revision 1.1 fields when a revision 1.0 report (32 bytes, without them) is decoded,
+    /// or when nothing computed them: all NaN.
+    pub const NO_QUALITY: [f32; 5] = [f32::NAN; 5];
 }
 
 /// TM 220,2.
@@ -430,6 +445,11 @@ impl TmReport {
                         Field::with_unit("apparent_range", F32, "m"),
                         Field::new("peak_correlation", F32),
                         PROCESSING_TIME,
+                        Field::with_unit("centre_sigma_x", F32, "px"),
+                        Field::with_unit("centre_sigma_y", F32, "px"),
+                        Field::with_unit("range_sigma", F32, "m"),
+                        Field::with_unit("limb_rms", F32, "px"),
+                        Field::new("limb_coverage", F32),
                     ]
                 }
             }
@@ -528,6 +548,16 @@ impl TmReport {
                     ],
                 );
                 out.put(&c.processing_time_us.to_be_bytes());
+                put_f32s(
+                    out,
+                    &[
+                        c.centre_sigma[0],
+                        c.centre_sigma[1],
+                        c.range_sigma_m,
+                        c.limb_rms_px,
+                        c.limb_coverage,
+                    ],
+                );
             }
             Self::CentreOfBrightness(c) => {
                 out.put_u16s(&[c.image_id, c.validity.bits()]);
@@ -643,16 +673,33 @@ impl TmReport {
                 }
                 Self::ParameterReport(values)
             }
-            MessageType::CLAMB_REPORT => Self::Clamb(ClambReport {
-                image_id: r.u16()?,
-                validity: Validity::from_bits_retain(r.u16()?),
-                centre: [r.f32()?, r.f32()?],
-                radius: r.f32()?,
-                coarse_radius: r.f32()?,
-                apparent_range_m: r.f32()?,
-                peak_correlation: r.f32()?,
-                processing_time_us: r.u32()?,
-            }),
+            MessageType::CLAMB_REPORT => {
+                let (image_id, validity) = (r.u16()?, Validity::from_bits_retain(r.u16()?));
+                let centre = [r.f32()?, r.f32()?];
+                let [radius, coarse_radius, apparent_range_m, peak_correlation] =
+                    [r.f32()?, r.f32()?, r.f32()?, r.f32()?];
+                let processing_time_us = r.u32()?;
+                // Revision 1.0 ends here (32 bytes); revision 1.1 adds the quality fields.
+                let quality = if r.remaining() == 0 {
+                    ClambReport::NO_QUALITY
+                } else {
+                    [r.f32()?, r.f32()?, r.f32()?, r.f32()?, r.f32()?]
+                };
+                Self::Clamb(ClambReport {
+                    image_id,
+                    validity,
+                    centre,
+                    radius,
+                    coarse_radius,
+                    apparent_range_m,
+                    peak_correlation,
+                    processing_time_us,
+                    centre_sigma: [quality[0], quality[1]],
+                    range_sigma_m: quality[2],
+                    limb_rms_px: quality[3],
+                    limb_coverage: quality[4],
+                })
+            }
             MessageType::COB_REPORT => Self::CentreOfBrightness(CobReport {
                 image_id: r.u16()?,
                 validity: Validity::from_bits_retain(r.u16()?),

@@ -379,8 +379,13 @@ fn golden_telemetry() {
                 apparent_range_m: 12_000.0,
                 peak_correlation: 0.875,
                 processing_time_us: 1_234_567,
+                centre_sigma: [0.25, 0.5],
+                range_sigma_m: 30.0,
+                limb_rms_px: 0.125,
+                limb_coverage: 0.75,
             }),
-            "0865c000002f20dc01000000421e000f424080000007000743ff200043c8400042700000426a0000463b80003f6000000012d687f002",
+            // Revision 1.1: the five quality f32 after the processing time.
+            "0865c000004320dc01000000421e000f424080000007000743ff200043c8400042700000426a0000463b80003f6000000012d6873e8000003f00000041f000003e0000003f400000e4ba",
         ),
         (
             0x42,
@@ -442,6 +447,31 @@ fn golden_telemetry() {
     for mt in pus::ids::MessageType::TELEMETRY {
         assert!(seen.contains(&mt), "no golden packet for {mt}");
     }
+}
+
+/// A revision 1.0 220,1 (32 bytes of source data, without the quality fields) still decodes:
+/// ground archives from before revision 1.1 replay, their quality fields NaN ("not computed").
+#[test]
+fn clamb_report_of_revision_1_0_decodes_without_quality() {
+    let bytes = hex(
+        "0865c000002f20dc01000000421e000f424080000007000743ff200043c8400042700000426a0000463b80003f6000000012d687f002",
+    );
+    let TmReport::Clamb(c) = parse_tm(&bytes).expect("parse").report else {
+        panic!("not a CLAMB report")
+    };
+    assert_eq!((c.image_id, c.centre, c.radius), (7, [510.25, 400.5], 60.0));
+    assert_eq!(
+        (c.apparent_range_m, c.processing_time_us),
+        (12_000.0, 1_234_567)
+    );
+    let quality = [
+        c.centre_sigma[0],
+        c.centre_sigma[1],
+        c.range_sigma_m,
+        c.limb_rms_px,
+        c.limb_coverage,
+    ];
+    assert!(quality.iter().all(|v| v.is_nan()), "{quality:?}");
 }
 
 #[test]

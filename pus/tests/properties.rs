@@ -295,9 +295,10 @@ fn tm_report() -> impl Strategy<Value = TmReport> {
         (
             any::<[u16; 2]>(),
             prop::array::uniform6(finite()),
-            any::<u32>()
+            any::<u32>(),
+            prop::array::uniform5(finite()),
         )
-            .prop_map(|(a, f, t)| TmReport::Clamb(ClambReport {
+            .prop_map(|(a, f, t, q)| TmReport::Clamb(ClambReport {
                 image_id: a[0],
                 validity: Validity::from_bits_retain(a[1]),
                 centre: [f[0], f[1]],
@@ -306,6 +307,10 @@ fn tm_report() -> impl Strategy<Value = TmReport> {
                 apparent_range_m: f[4],
                 peak_correlation: f[5],
                 processing_time_us: t,
+                centre_sigma: [q[0], q[1]],
+                range_sigma_m: q[2],
+                limb_rms_px: q[3],
+                limb_coverage: q[4],
             })),
         (any::<[u16; 2]>(), finite(), finite(), any::<[u32; 3]>()).prop_map(|(a, x, y, v)| {
             TmReport::CentreOfBrightness(CobReport {

@@ -210,6 +210,28 @@ fn telemetry() -> Vec<TmMessage> {
                 apparent_range_m: 10_123.4,
                 peak_correlation: 0.93,
                 processing_time_us: 6_400_000,
+                centre_sigma: [0.31, 0.27],
+                range_sigma_m: 42.5,
+                limb_rms_px: 0.18,
+                limb_coverage: 0.82,
+            }),
+        ),
+        // The paper chain computes no quality: NaN on the wire.
+        to(
+            0x42,
+            TmReport::Clamb(ClambReport {
+                image_id: 8,
+                validity: Validity::from_bits_retain(0x0007),
+                centre: [400.0, 300.5],
+                radius: 60.25,
+                coarse_radius: 58.0,
+                apparent_range_m: 9_876.5,
+                peak_correlation: 0.8,
+                processing_time_us: 1_160_000,
+                centre_sigma: [f32::NAN; 2],
+                range_sigma_m: f32::NAN,
+                limb_rms_px: f32::NAN,
+                limb_coverage: f32::NAN,
             }),
         ),
         to(
@@ -296,7 +318,9 @@ fn expected_fields(report: &TmReport) -> Value {
         TmReport::Clamb(c) => json!({"image_id": c.image_id, "validity": c.validity.bits(),
             "floats": [f(c.centre[0]), f(c.centre[1]), f(c.radius), f(c.coarse_radius),
                        f(c.apparent_range_m), f(c.peak_correlation)],
-            "time_us": c.processing_time_us}),
+            "time_us": c.processing_time_us,
+            "quality": ([c.centre_sigma[0], c.centre_sigma[1], c.range_sigma_m, c.limb_rms_px,
+                        c.limb_coverage].map(|q| if q.is_nan() { Value::Null } else { f(q) }))}),
         TmReport::CentreOfBrightness(c) => {
             json!({"image_id": c.image_id, "validity": c.validity.bits(),
             "centre": [f(c.centre[0]), f(c.centre[1])], "lit": c.lit_pixels,
@@ -487,6 +511,11 @@ fn python_spacepackets_interop() {
     assert_eq!(clamb["image_id"], json!(7));
     assert_eq!(clamb["radius"], f(41.37));
     assert_eq!(clamb["time_us"], json!(6_400_000));
+    assert_eq!(clamb["sigma_x"], f(0.31));
+    assert_eq!(clamb["limb_coverage"], f(0.82));
+    let paper = &result["ccsdspy_220_1"][1];
+    assert_eq!(paper["image_id"], json!(8));
+    assert_eq!(paper["sigma_range"], Value::Null);
 
     // Every TC built by Python is accepted as the command it names, or rejected as it should be.
     let tcs = result["tcs"].as_array().expect("tcs");

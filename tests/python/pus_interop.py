@@ -13,6 +13,7 @@ Exit code 3 when a Python module is missing (the Rust test decides whether that 
 
 import io
 import json
+import math
 import re
 import struct
 import sys
@@ -136,8 +137,11 @@ def decode_source(service, subtype, d, ptypes):
         assert pos == len(d)
         return {"values": values}
     if (service, subtype) == (220, 1):
-        v = struct.unpack(">HH6fI", d)
-        return {"image_id": v[0], "validity": v[1], "floats": list(v[2:8]), "time_us": v[8]}
+        # Revision 1.1: the 32 bytes of revision 1.0, then five quality f32 (NaN: not computed).
+        v = struct.unpack(">HH6fI5f", d)
+        quality = [None if math.isnan(q) else q for q in v[9:14]]
+        return {"image_id": v[0], "validity": v[1], "floats": list(v[2:8]), "time_us": v[8],
+                "quality": quality}
     if (service, subtype) == (220, 2):
         v = struct.unpack(">HH2f3I", d)
         return {"image_id": v[0], "validity": v[1], "centre": list(v[2:4]),
@@ -178,12 +182,22 @@ def ccsdspy_220_1(hexes):
               PacketField(name="validity", data_type="uint", bit_length=16)]
     fields += [PacketField(name=n, data_type="float", bit_length=32)
                for n in ("cx", "cy", "radius", "coarse", "range", "peak")]
-    fields += [PacketField(name="time_us", data_type="uint", bit_length=32),
-               PacketField(name="crc", data_type="uint", bit_length=16)]
+    fields += [PacketField(name="time_us", data_type="uint", bit_length=32)]
+    fields += [PacketField(name=n, data_type="float", bit_length=32)
+               for n in ("sigma_x", "sigma_y", "sigma_range", "limb_rms", "limb_coverage")]
+    fields += [PacketField(name="crc", data_type="uint", bit_length=16)]
     res = ccsdspy.FixedLength(fields).load(io.BytesIO(b"".join(raws)))
-    names = ("image_id", "validity", "cx", "cy", "radius", "coarse", "range", "peak", "time_us")
-    return [{n: (float(res[n][i]) if n in names[2:8] else int(res[n][i])) for n in names}
-            for i in range(len(raws))]
+    floats = ("cx", "cy", "radius", "coarse", "range", "peak", "sigma_x", "sigma_y",
+              "sigma_range", "limb_rms", "limb_coverage")
+    names = ("image_id", "validity", "time_us") + floats
+
+    def value(n, i):
+        if n not in floats:
+            return int(res[n][i])
+        v = float(res[n][i])
+        return None if math.isnan(v) else v
+
+    return [{n: value(n, i) for n in names} for i in range(len(raws))]
 
 
 def main():

@@ -127,10 +127,16 @@ def main():
     result["process"] = [[s, t] for s, t, _ in process]
     for s, t, data in process:
         if (s, t) == (220, 1):
-            image_id, flags, cx, cy, r, rc, rng, peak, us = struct.unpack(">HH6fI", data)
+            # ICD revision 1.1: after the processing time, the centre's and the range's
+            # 1-sigma, the limb fit's RMS residual and coverage (NaN: not computed).
+            (image_id, flags, cx, cy, r, rc, rng, peak, us,
+             sx, sy, srange, rms, coverage) = struct.unpack(">HH6fI5f", data)
+            quality = [None if math.isnan(v) else v for v in (sx, sy, srange, rms, coverage)]
             result["clamb"] = {"image_id": image_id, "flags": flags, "centre": [cx, cy],
                                "radius": r, "coarse_radius": rc, "range_m": rng, "peak": peak,
-                               "processing_us": us}
+                               "processing_us": us, "sigma": quality[:2],
+                               "sigma_range_m": quality[2], "limb_rms_px": quality[3],
+                               "limb_coverage": quality[4]}
 
     raw, rid = link.tc(17, 1)
     corrupt = raw[:-1] + bytes([raw[-1] ^ 0xFF])

@@ -54,6 +54,15 @@ async fn a_python_spacepackets_client_is_served() {
         (clamb["radius"].as_f64().unwrap() - expected).abs() < 1.0,
         "{clamb}"
     );
+    // Revision 1.1: the quality of the measurement, decoded independently. The analytic disc's
+    // edge is exact, so the fit's own residual is small and the centre lies within 3 sigma.
+    let sigma = |i: usize| clamb["sigma"][i].as_f64().expect("a sigma was computed");
+    assert!(sigma(0) > 0.0 && sigma(1) > 0.0, "{clamb}");
+    assert!((cx - 83.25).abs() < 3.0 * sigma(0) && (cy - 71.5).abs() < 3.0 * sigma(1));
+    assert!(clamb["sigma_range_m"].as_f64().unwrap() > 0.0, "{clamb}");
+    assert!(clamb["limb_rms_px"].as_f64().unwrap() < 0.5, "{clamb}");
+    let coverage = clamb["limb_coverage"].as_f64().unwrap();
+    assert!(coverage > 0.5 && coverage <= 1.0, "{clamb}");
     let bad = result["bad_crc"].as_array().unwrap();
     assert_eq!(bad.len(), 1);
     assert_eq!(

@@ -83,6 +83,23 @@ async fn uploaded_sphere_is_centred_and_matches_direct_processing() {
     assert_eq!(report.radius, direct.radius_px as f32);
     assert_eq!(report.coarse_radius, direct.coarse_radius_px as f32);
     assert_eq!(report.apparent_range_m, direct.range_m as f32);
+    // Revision 1.1: the limb fit's quality, as computed. Its edge points move by parts per
+    // million with the correlation seed, whose last bits depend on the FFT plan (see below).
+    let q = direct
+        .quality
+        .expect("the improved chain's limb fit gives its quality");
+    for (wire, direct) in [
+        (report.centre_sigma[0], q.sigma_x_px),
+        (report.centre_sigma[1], q.sigma_y_px),
+        (report.range_sigma_m, q.sigma_range_m),
+        (report.limb_rms_px, q.limb_rms_px),
+        (report.limb_coverage, q.limb_coverage),
+    ] {
+        assert!(
+            (f64::from(wire) - direct).abs() <= 1e-3 * direct.abs(),
+            "{wire} on the wire, {direct} direct"
+        );
+    }
     // The score's last bits depend on FFT summation order (the service plans its own FFTs).
     assert!((f64::from(report.peak_correlation) - direct.peak_correlation).abs() < 1e-5);
     // The 220,1 carries the ICD validity bits (docs/icd.md 3.6), mapped from CLAMB's flags.

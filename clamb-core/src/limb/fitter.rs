@@ -6,6 +6,8 @@ use super::{LimbFit, LimbSearch, LimbShape};
 #[derive(Debug)]
 pub struct LimbFitter {
     max_rays: usize,
+    /// Rays the last [`fit`](LimbFitter::fit) searched (the expected lit limb's directions).
+    rays: usize,
     points: Vec<(f64, f64)>,
     active: Vec<bool>,
     residuals: Vec<f64>,
@@ -169,6 +171,7 @@ impl LimbFitter {
     pub fn new(max_rays: usize) -> Self {
         Self {
             max_rays,
+            rays: 0,
             points: Vec::with_capacity(max_rays),
             active: Vec::with_capacity(max_rays),
             residuals: Vec::with_capacity(max_rays),
@@ -239,6 +242,7 @@ impl LimbFitter {
         shape: LimbShape,
     ) -> Option<LimbFit> {
         self.points.clear();
+        self.rays = 0;
         let rays = ((2.0 * std::f64::consts::PI * search.radius / 1.5).round() as usize)
             .clamp(64, self.max_rays);
         for i in 0..rays {
@@ -247,6 +251,7 @@ impl LimbFitter {
             if search.sun_x * cos + search.sun_y * sin < search.min_incidence {
                 continue;
             }
+            self.rays += 1;
             if let Some(rho) = Self::edge_on_ray(img, w, h, search, cos, sin) {
                 self.points
                     .push((search.x + rho * cos, search.y + rho * sin));
@@ -256,7 +261,7 @@ impl LimbFitter {
     }
 
     /// Fits `shape` to the edge points of the last [`fit`](Self::fit) (same search), rejecting
-    /// outliers.
+    /// outliers, and gives the fit's covariance (see [`Self::covariance`]).
     pub fn refit(&mut self, search: &LimbSearch, shape: LimbShape) -> Option<LimbFit> {
         let found = self.points.len();
         if found < MIN_POINTS {
@@ -266,7 +271,7 @@ impl LimbFitter {
         self.active.resize(found, true);
         let mut result = None;
         for _ in 0..5 {
-            let fit = match shape {
+            let fitted = match shape {
                 LimbShape::Circle => self.fit_circle(search),
                 LimbShape::Ellipse { min_axis_ratio } => self.fit_ellipse(search, min_axis_ratio),
                 LimbShape::Oriented {
@@ -279,7 +284,7 @@ impl LimbFitter {
             self.residuals.clear();
             self.sorted.clear();
             for (i, &(x, y)) in self.points.iter().enumerate() {
-                let r = fit.distance(x, y).abs();
+                let r = fitted.distance(x, y).abs();
                 self.residuals.push(r);
                 if self.active[i] {
                     self.sorted.push(r);
@@ -303,26 +308,105 @@ impl LimbFitter {
             if used < MIN_POINTS {
                 return None;
             }
-            let (x, y, semi_major, semi_minor, theta) = fit.geometry();
-            result = Some(LimbFit {
-                x,
-                y,
-                semi_major,
-                semi_minor,
-                theta,
-                points_used: used,
-                points_found: found,
-                rms: (sum2 / used as f64).sqrt(),
-            });
+            result = Some((fitted, used, (sum2 / used as f64).sqrt()));
             if !changed {
                 break;
             }
         }
-        let fit = result?;
+        let (fitted, points_used, rms) = result?;
+        // A fit whose normal matrix cannot be inverted still has its centre; its precision is
+        // unknown (NaN), which the report carries as such.
+        let (centre_covariance, semi_major_variance) = self
+            .covariance(&fitted, fitted.free_parameters(shape))
+            .unwrap_or(([[f64::NAN; 2]; 2], Some(f64::NAN)));
+        let (x, y, semi_major, semi_minor, theta) = fitted.geometry();
+        let fit = LimbFit {
+            x,
+            y,
+            semi_major,
+            semi_minor,
+            theta,
+            points_used,
+            points_found: found,
+            rms,
+            rays: self.rays,
+            centre_covariance,
+            semi_major_variance,
+        };
         let plausible = fit.semi_minor > 0.4 * search.radius
             && fit.semi_major < 1.6 * search.radius
             && (fit.x - search.x).hypot(fit.y - search.y) < 0.5 * search.radius;
         plausible.then_some(fit)
+    }
+
+    /// The covariance of the centre and (when `free`) the semi-major axis of `fitted`, from the
+    /// points the fit kept: `tau s^2 (J^T J)^-1` over the `free` parameters `(x, y, a, q,
+    /// theta)`, with `s^2` the residuals' variance and `tau = 1 + 2 sum rho_k` their integrated
+    /// autocorrelation along the limb (initial positive sequence). A rough limb's residuals run
+    /// in stretches of one sign, several points long; counted as independent they would make
+    /// the fit look several times more precise than it is.
+    #[allow(clippy::needless_range_loop)]
+    fn covariance(
+        &mut self,
+        fitted: &Fitted,
+        free: [bool; 5],
+    ) -> Option<([[f64; 2]; 2], Option<f64>)> {
+        let mut normal = [[0.0; 6]; 5];
+        self.residuals.clear();
+        for (&(px, py), _) in self.points.iter().zip(&self.active).filter(|(_, a)| **a) {
+            let (d, jac) = fitted.distance_and_gradient(px, py);
+            for i in 0..5 {
+                for j in 0..5 {
+                    normal[i][j] += jac[i] * jac[j];
+                }
+            }
+            self.residuals.push(d);
+        }
+        let n = self.residuals.len();
+        let parameters = free.iter().filter(|&&f| f).count();
+        if n <= parameters {
+            return None;
+        }
+        for k in (0..5).filter(|&k| !free[k]) {
+            for i in 0..5 {
+                normal[i][k] = 0.0;
+                normal[k][i] = 0.0;
+            }
+            normal[k][k] = 1.0;
+        }
+        let r = &self.residuals;
+        let sum2: f64 = r.iter().map(|v| v * v).sum();
+        let variance = sum2 / (n - parameters) as f64;
+        let mut tau = 1.0;
+        if sum2 > 0.0 {
+            for lag in 1..n / 2 {
+                let rho = r.iter().zip(&r[lag..]).map(|(a, b)| a * b).sum::<f64>() / sum2;
+                if rho <= 0.0 {
+                    break;
+                }
+                tau += 2.0 * rho;
+            }
+        }
+        let scale = tau.min(n as f64 / parameters as f64) * variance;
+        // Columns 0..3 of the inverse normal matrix.
+        let column = |k: usize| {
+            let mut m = normal;
+            for (i, row) in m.iter_mut().enumerate() {
+                row[5] = (i == k) as u8 as f64;
+            }
+            solve(m)
+        };
+        let (cx, cy) = (column(0)?, column(1)?);
+        let centre = [
+            [scale * cx[0], scale * cx[1]],
+            [scale * cy[0], scale * cy[1]],
+        ];
+        let semi_major = if free[2] {
+            Some(scale * column(2)?[2])
+        } else {
+            None
+        };
+        Some((centre, semi_major))
     }
 
     #[allow(clippy::needless_range_loop)]
@@ -581,6 +665,39 @@ impl Fitted {
         }
     }
 
+    /// [`distance`](Self::distance) and its derivatives by `(x, y, a, q, theta)` (a circle's
+    /// radius is its `a`; it has no `q` or `theta`).
+    fn distance_and_gradient(&self, px: f64, py: f64) -> (f64, [f64; 5]) {
+        match *self {
+            Fitted::Circle { x, y, r } => {
+                let dist = (px - x).hypot(py - y);
+                if dist == 0.0 {
+                    return (-r, [0.0; 5]);
+                }
+                let gradient = [-(px - x) / dist, -(py - y) / dist, -1.0, 0.0, 0.0];
+                (dist - r, gradient)
+            }
+            Fitted::Ellipse(e) => e.frame().distance_and_gradient(px, py),
+        }
+    }
+
+    /// Which of `(x, y, a, q, theta)` the fit of `shape` was free to move: an axis ratio at its
+    /// bound is held (a round outline then has no orientation either).
+    fn free_parameters(&self, shape: LimbShape) -> [bool; 5] {
+        match (self, shape) {
+            (Fitted::Circle { .. }, _) => [true, true, true, false, false],
+            (Fitted::Ellipse(e), LimbShape::Ellipse { min_axis_ratio }) => {
+                let round = e.q >= 1.0;
+                let interior = !round && e.q > min_axis_ratio;
+                [true, true, true, interior, !round]
+            }
+            (Fitted::Ellipse(_), LimbShape::Oriented { semi_major, .. }) => {
+                [true, true, semi_major.is_none(), false, false]
+            }
+            (Fitted::Ellipse(_), LimbShape::Circle) => [true, true, true, false, false],
+        }
+    }
+
     fn geometry(&self) -> (f64, f64, f64, f64, f64) {
         match *self {
             Fitted::Circle { x, y, r } => (x, y, r, r, 0.0),
@@ -722,6 +839,38 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// The reported covariance against the scatter of the fit over noise realisations: on a
+    /// noisy disc, the centre's error divided by its reported sigma has a spread near 1 (a
+    /// sigma neither inflated nor optimistic), and the coverage of a clean lit limb is full.
+    #[test]
+    fn covariance_matches_the_scatter_over_noise_realisations() {
+        use rand::SeedableRng;
+        use rand_distr::{Distribution, Normal};
+        let (w, h, cx, cy, r) = (160, 140, 70.3, 66.8, 40.0);
+        let clean = disc(w, h, cx, cy, r, r);
+        let noise = Normal::new(0.0f32, 12.0).unwrap();
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+        let mut fitter = LimbFitter::new(1440);
+        let (mut z2, mut n) = (0.0, 0);
+        for _ in 0..60 {
+            let img: Vec<f32> = clean.iter().map(|v| v + noise.sample(&mut rng)).collect();
+            let fit = fitter
+                .fit(&img, w, h, &search(68.0, 68.0, 43.0), LimbShape::Circle)
+                .unwrap();
+            assert!(fit.points_used as f64 >= 0.8 * fit.rays as f64, "{fit:?}");
+            let [[vxx, _], [_, vyy]] = fit.centre_covariance;
+            z2 += (fit.x - cx).powi(2) / vxx + (fit.y - cy).powi(2) / vyy;
+            n += 2;
+            assert!(fit.semi_major_variance.is_some_and(|v| v > 0.0));
+        }
+        // Measured 0.94 with this seed.
+        let spread = (z2 / n as f64).sqrt();
+        assert!(
+            (0.6..1.6).contains(&spread),
+            "error / sigma spread {spread}"
+        );
     }
 
     #[test]

@@ -72,6 +72,15 @@ pub struct LimbFit {
     pub points_found: usize,
     /// RMS geometric residual of the kept points, pixels.
     pub rms: f64,
+    /// Rays searched for an edge: the directions of the expected lit limb (incidence at least
+    /// [`LimbSearch::min_incidence`]). `points_used / rays` is the fraction of it the fit used.
+    pub rays: usize,
+    /// Covariance of the centre `(x, y)`, pixels squared: the least-squares covariance scaled by
+    /// the residuals and by their correlation along the limb (see [`LimbFitter::refit`]).
+    pub centre_covariance: [[f64; 2]; 2],
+    /// Variance of the semi-major axis, pixels squared; `None` when the size was given, not
+    /// fitted.
+    pub semi_major_variance: Option<f64>,
 }
 
 /// Where to look and what the image looks like.
@@ -109,6 +118,19 @@ pub struct BodyLimb {
     /// The unit spin pole the silhouette was fitted with; `None` when none was given or the body
     /// is spherical.
     pub pole: Option<Vec3>,
+    /// What set the silhouette's size.
+    pub sizing: LimbSizing,
+}
+
+/// What sets the size of a fitted silhouette (see [`BodyLimbFitter::fit`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LimbSizing {
+    /// The limb's own curvature: the fit's semi-major axis is a free parameter.
+    Curvature,
+    /// The cusps' separation across the sun (an oblate body of known pole, rough limb).
+    Cusps,
+    /// The lit area (an oblate body of unknown pole, rough limb).
+    LitArea,
 }
 
 impl BodyLimb {
@@ -190,6 +212,7 @@ impl BodyLimbFitter {
                 fit,
                 cusps: None,
                 pole: None,
+                sizing: LimbSizing::Curvature,
             });
         }
         let outline = pole.map(|p| Outline::of_spheroid(p, self.polar_ratio));
@@ -210,7 +233,12 @@ impl BodyLimbFitter {
             search.bright_threshold,
         );
         if fit.rms <= SMOOTH_LIMB_RMS {
-            return Some(BodyLimb { fit, cusps, pole });
+            return Some(BodyLimb {
+                fit,
+                cusps,
+                pole,
+                sizing: LimbSizing::Curvature,
+            });
         }
         let sized = match outline {
             Some(o) => cusps.map(|c| o.shape(Some(o.semi_major_for(c.half_width, c.axis)))),
@@ -222,10 +250,27 @@ impl BodyLimbFitter {
                 ),
             }),
         };
-        let fit = sized
-            .and_then(|shape| self.fitter.refit(search, shape))
-            .unwrap_or(fit);
-        Some(BodyLimb { fit, cusps, pole })
+        let sizing = if outline.is_some() {
+            LimbSizing::Cusps
+        } else {
+            LimbSizing::LitArea
+        };
+        Some(
+            match sized.and_then(|shape| self.fitter.refit(search, shape)) {
+                Some(fit) => BodyLimb {
+                    fit,
+                    cusps,
+                    pole,
+                    sizing,
+                },
+                None => BodyLimb {
+                    fit,
+                    cusps,
+                    pole,
+                    sizing: LimbSizing::Curvature,
+                },
+            },
+        )
     }
 }
 

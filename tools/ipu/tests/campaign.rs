@@ -27,6 +27,7 @@ fn record(index: usize, d: [f64; 2], dr: f64, drange: f64, validity: u16, az: f6
             coarse_radius_px: Some(190.0),
             range_m: Some(10_000.0 + drange),
             validity,
+            uncertainty: None,
         }),
         error: String::new(),
         elapsed_s: 0.1 * (index + 1) as f64,
@@ -189,6 +190,7 @@ fn threshold_centroid(frame: &FrameInput) -> Result<Estimate, String> {
         coarse_radius_px: Some(r),
         range_m: Some(382.5 * 2664.8 / r),
         validity: u16::from(frame.sun_camera.z > 0.0),
+        uncertainty: None,
     })
 }
 

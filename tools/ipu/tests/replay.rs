@@ -254,7 +254,8 @@ async fn replay_matches_direct_clamb_reports_failures_and_resumes() {
     assert_eq!(
         rows[0],
         "image,status,algorithm,width,height,sun_x,sun_y,sun_z,sun_source,validity,centre_x,\
-         centre_y,radius_px,coarse_radius_px,range_m,peak_correlation,lit_pixels,masked_pixels,\
+         centre_y,radius_px,coarse_radius_px,range_m,peak_correlation,sigma_x,sigma_y,\
+         sigma_range_m,limb_rms_px,limb_coverage,lit_pixels,masked_pixels,\
          processing_time_us,round_trip_ms,failure_stage,failure_code,failure_name,failure_detail,\
          truth_centre_x,truth_centre_y,truth_radius_px,reference,features_tracked,mean_dx,mean_dy"
     );

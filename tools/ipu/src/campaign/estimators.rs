@@ -10,7 +10,7 @@ use clamb_core::{Calibration, Ipsw, IpswReport, IpswRequest, IpswSettings};
 use ipu_service::processing::validity;
 use pus::tm::Validity;
 
-use super::{Estimate, Estimator, FrameInput};
+use super::{Estimate, Estimator, FrameInput, Uncertainty};
 
 /// Thresholded centre of brightness, phase-corrected along the image sun direction.
 pub struct ThresholdCentroid {
@@ -61,6 +61,7 @@ impl Estimator for ThresholdCentroid {
             // It has no test of its own result: every estimate claims to be valid.
             validity: (Validity::CENTRE_VALID | Validity::RADIUS_VALID | Validity::RANGE_VALID)
                 .bits(),
+            uncertainty: None,
         })
     }
 }
@@ -183,6 +184,12 @@ impl Estimator for IpswEstimator {
                 coarse_radius_px: Some(r.coarse_radius_px),
                 range_m: Some(r.range_m),
                 validity,
+                uncertainty: r.quality.map(|q| Uncertainty {
+                    centre_sigma_px: [q.sigma_x_px, q.sigma_y_px],
+                    range_sigma_m: q.sigma_range_m,
+                    limb_rms_px: q.limb_rms_px,
+                    limb_coverage: q.limb_coverage,
+                }),
             }),
             IpswReport::Cob(r) if r.flags.contains(CobFlags::NOTHING_FOUND) => Err(format!(
                 "no body of {} lit pixels or more",
@@ -194,6 +201,7 @@ impl Estimator for IpswEstimator {
                 coarse_radius_px: None,
                 range_m: None,
                 validity,
+                uncertainty: None,
             }),
             IpswReport::Klt(_) => Err("KLT gives no centre".into()),
         }

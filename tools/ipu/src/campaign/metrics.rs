@@ -76,6 +76,41 @@ pub struct ValidityScore {
     pub valid_centre_px: ErrorStats,
 }
 
+/// The reported uncertainty scored against the error: over the valid results that carry one,
+/// the fraction whose error lies within 1, 2 and 3 sigma (a calibrated Gaussian sigma gives
+/// 68.3, 95.4 and 99.7 %). The centre counts each axis as one sample (`|dx| / sigma_x` and
+/// `|dy| / sigma_y`).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+pub struct SigmaCalibration {
+    /// Valid results with an uncertainty.
+    pub results: usize,
+    /// Fractions of the centre's axis errors within 1, 2, 3 sigma (`None`: no such result).
+    pub centre_within: Option<[f64; 3]>,
+    /// Fractions of the range errors within 1, 2, 3 sigma.
+    pub range_within: Option<[f64; 3]>,
+    /// The median of the centre's reported sigma (mean of the two axes), px.
+    pub centre_sigma_median_px: Option<f64>,
+}
+
+impl SigmaCalibration {
+    /// From the errors normalised by their sigma (`|error| / sigma`).
+    fn of(centre: &[f64], range: &[f64], sigmas: &mut [f64]) -> Self {
+        let within = |z: &[f64]| {
+            (!z.is_empty()).then(|| {
+                [1.0, 2.0, 3.0]
+                    .map(|k| z.iter().filter(|&&v| v <= k).count() as f64 / z.len() as f64)
+            })
+        };
+        sigmas.sort_unstable_by(f64::total_cmp);
+        Self {
+            results: sigmas.len(),
+            centre_within: within(centre),
+            range_within: within(range),
+            centre_sigma_median_px: sigmas.get(sigmas.len() / 2).copied(),
+        }
+    }
+}
+
 /// The centre error (distance, px) of every estimate, split by whether Dimorphos is in view.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
 pub struct DimorphosSplit {
@@ -96,6 +131,9 @@ pub struct Metrics {
     pub validity_counts: BTreeMap<String, usize>,
     /// CENTRE_VALID against the centre error.
     pub validity: ValidityScore,
+    /// The reported uncertainty against the error.
+    #[serde(default)]
+    pub sigma_calibration: SigmaCalibration,
     /// The centre error with and without Dimorphos in view.
     pub centre_by_dimorphos: DimorphosSplit,
     /// Table 1.
@@ -134,6 +172,7 @@ impl Metrics {
         let mut valid_but_wrong = 0;
         let mut invalid_but_right = 0;
         let (mut with_dimorphos, mut without_dimorphos) = (Vec::new(), Vec::new());
+        let (mut centre_z, mut range_z, mut sigmas) = (Vec::new(), Vec::new(), Vec::new());
         for r in &ok {
             let e = r.estimate.as_ref().expect("filtered");
             let (dx, dy) = (
@@ -167,6 +206,14 @@ impl Metrics {
             }
             let distance = dx.hypot(dy);
             let valid = validity.contains(Validity::CENTRE_VALID);
+            if let (true, Some(u)) = (valid, e.uncertainty) {
+                centre_z.push(dx.abs() / u.centre_sigma_px[0]);
+                centre_z.push(dy.abs() / u.centre_sigma_px[1]);
+                sigmas.push(0.5 * (u.centre_sigma_px[0] + u.centre_sigma_px[1]));
+                if let Some(range_m) = e.range_m {
+                    range_z.push((range_m - r.true_range_m).abs() / u.range_sigma_m);
+                }
+            }
             if valid {
                 valid_distance.push(distance);
                 valid_but_wrong += usize::from(distance > WRONG_CENTRE_PX);
@@ -198,6 +245,7 @@ impl Metrics {
                 invalid_but_right,
                 valid_centre_px: ErrorStats::of(&valid_distance),
             },
+            sigma_calibration: SigmaCalibration::of(&centre_z, &range_z, &mut sigmas),
             centre_by_dimorphos: DimorphosSplit {
                 in_view: ErrorStats::of(&with_dimorphos),
                 not_in_view: ErrorStats::of(&without_dimorphos),
@@ -336,6 +384,22 @@ impl Metrics {
                 num(v.valid_centre_px.max_abs, 2),
             ),
         );
+        let c = &self.sigma_calibration;
+        if c.results > 0 {
+            let pct = |f: Option<[f64; 3]>| {
+                f.map_or("n/a".into(), |f| f.map(|v| num(100.0 * v, 1)).join(" / "))
+            };
+            line(
+                &mut s,
+                format!(
+                    "Uncertainty scored against the error, over {} valid results: centre within 1 / 2 / 3 sigma {} % (Gaussian 68.3 / 95.4 / 99.7), range {} %; median centre sigma {} px",
+                    c.results,
+                    pct(c.centre_within),
+                    pct(c.range_within),
+                    num(c.centre_sigma_median_px.unwrap_or(f64::NAN), 2),
+                ),
+            );
+        }
         let d = &self.centre_by_dimorphos;
         line(
             &mut s,

@@ -72,6 +72,22 @@ pub struct Estimate {
     pub range_m: Option<f64>,
     /// The ICD validity word (`pus::tm::Validity` bits) the IPU would send with this result.
     pub validity: u16,
+    /// How good the result says it is (TM 220,1 revision 1.1); `None` when the algorithm
+    /// computes no uncertainty.
+    pub uncertainty: Option<Uncertainty>,
+}
+
+/// The quality fields of TM 220,1 revision 1.1, as the algorithm reports them.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Uncertainty {
+    /// 1-sigma uncertainty of the centre (x, y), px.
+    pub centre_sigma_px: [f64; 2],
+    /// 1-sigma uncertainty of the range, m.
+    pub range_sigma_m: f64,
+    /// RMS residual of the limb fit, px.
+    pub limb_rms_px: f64,
+    /// Fraction of the expected lit limb the fit used.
+    pub limb_coverage: f64,
 }
 
 /// An image-processing algorithm under evaluation.

@@ -9,7 +9,7 @@ use std::path::Path;
 
 use serde::{Deserialize, Serialize, Serializer};
 
-use super::{CampaignError, Estimate, FrameRecord};
+use super::{CampaignError, Estimate, FrameRecord, Uncertainty};
 
 /// One row of `frames.csv`; its field names are the header.
 #[derive(Debug, Serialize, Deserialize)]
@@ -42,6 +42,18 @@ struct Row {
     #[serde(serialize_with = "shortest_opt")]
     est_range_m: Option<f64>,
     validity: Option<u16>,
+    /// TM 220,1 revision 1.1's quality fields; empty where the algorithm computes none (and in
+    /// files written before they existed, hence `default`).
+    #[serde(default, serialize_with = "shortest_opt")]
+    est_sigma_x_px: Option<f64>,
+    #[serde(default, serialize_with = "shortest_opt")]
+    est_sigma_y_px: Option<f64>,
+    #[serde(default, serialize_with = "shortest_opt")]
+    est_sigma_range_m: Option<f64>,
+    #[serde(default, serialize_with = "shortest_opt")]
+    limb_rms_px: Option<f64>,
+    #[serde(default, serialize_with = "shortest_opt")]
+    limb_coverage: Option<f64>,
     #[serde(serialize_with = "shortest")]
     elapsed_s: f64,
     #[serde(default)]
@@ -71,6 +83,7 @@ fn shortest_opt<S: Serializer>(v: &Option<f64>, s: S) -> Result<S::Ok, S::Error>
 impl Row {
     fn of(r: &FrameRecord) -> Self {
         let e = r.estimate.as_ref();
+        let u = e.and_then(|e| e.uncertainty);
         Self {
             index: r.index,
             true_cx: r.true_centre_px[0],
@@ -92,9 +105,26 @@ impl Row {
             est_coarse_radius_px: e.and_then(|e| e.coarse_radius_px),
             est_range_m: e.and_then(|e| e.range_m),
             validity: e.map(|e| e.validity),
+            est_sigma_x_px: u.map(|u| u.centre_sigma_px[0]),
+            est_sigma_y_px: u.map(|u| u.centre_sigma_px[1]),
+            est_sigma_range_m: u.map(|u| u.range_sigma_m),
+            limb_rms_px: u.map(|u| u.limb_rms_px),
+            limb_coverage: u.map(|u| u.limb_coverage),
             elapsed_s: r.elapsed_s,
             error: r.error.clone(),
         }
+    }
+
+    /// The quality columns as one [`Uncertainty`], when the centre's sigmas are there (a
+    /// non-finite value, which no finite sigma has, reads as NaN from the CSV like any float).
+    fn uncertainty(&self) -> Option<Uncertainty> {
+        let nan = f64::NAN;
+        Some(Uncertainty {
+            centre_sigma_px: [self.est_sigma_x_px?, self.est_sigma_y_px?],
+            range_sigma_m: self.est_sigma_range_m.unwrap_or(nan),
+            limb_rms_px: self.limb_rms_px.unwrap_or(nan),
+            limb_coverage: self.limb_coverage.unwrap_or(nan),
+        })
     }
 
     fn into_record(self) -> Result<FrameRecord, String> {
@@ -110,6 +140,7 @@ impl Row {
                     coarse_radius_px: self.est_coarse_radius_px,
                     range_m: self.est_range_m,
                     validity: self.validity.ok_or_else(|| missing("validity"))?,
+                    uncertainty: self.uncertainty(),
                 })
             }
             Status::Failed => None,
@@ -232,6 +263,12 @@ mod tests {
                     coarse_radius_px: None,
                     range_m: Some(10_123.456),
                     validity: 5,
+                    uncertainty: Some(Uncertainty {
+                        centre_sigma_px: [0.25, 0.5],
+                        range_sigma_m: 30.0,
+                        limb_rms_px: 0.125,
+                        limb_coverage: 0.75,
+                    }),
                 }),
                 "",
             ),
@@ -244,7 +281,8 @@ mod tests {
             Some(
                 "index,true_cx,true_cy,true_radius_px,true_range_m,phase_deg,sun_azimuth_deg,\
                  focal_px,dimorphos_in_view,status,est_cx,est_cy,est_radius_px,\
-                 est_coarse_radius_px,est_range_m,validity,elapsed_s,error"
+                 est_coarse_radius_px,est_range_m,validity,est_sigma_x_px,est_sigma_y_px,\
+                 est_sigma_range_m,limb_rms_px,limb_coverage,elapsed_s,error"
             )
         );
         // Shortest round-trip floats (0.1 + 0.2 is not 0.3), empty cells for absent values.
@@ -252,7 +290,7 @@ mod tests {
             lines.next(),
             Some(
                 "0,509.5,0.30000000000000004,40,10000,71.25,-12.5,10617,true,ok,510.25,\
-                 0.3333333333333333,39.5,,10123.456,5,0.004,"
+                 0.3333333333333333,39.5,,10123.456,5,0.25,0.5,30,0.125,0.75,0.004,"
             )
         );
         assert_eq!(from_csv(&text, "f").unwrap(), records);

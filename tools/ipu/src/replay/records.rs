@@ -36,6 +36,13 @@ pub struct ReplayRecord {
     pub coarse_radius_px: Option<f32>,
     pub range_m: Option<f32>,
     pub peak_correlation: Option<f32>,
+    /// TM 220,1 revision 1.1: the centre's and the range's 1-sigma, the limb fit's RMS residual
+    /// and coverage; absent where the IPU computed none (NaN on the wire).
+    pub sigma_x: Option<f32>,
+    pub sigma_y: Option<f32>,
+    pub sigma_range_m: Option<f32>,
+    pub limb_rms_px: Option<f32>,
+    pub limb_coverage: Option<f32>,
     pub lit_pixels: Option<u32>,
     pub masked_pixels: Option<u32>,
     /// KLT: the reference image (path as given) and its image ID, the features of TM 220,3 as
@@ -93,6 +100,12 @@ impl ReplayRecord {
                 self.coarse_radius_px = Some(r.coarse_radius);
                 self.range_m = Some(r.apparent_range_m);
                 self.peak_correlation = Some(r.peak_correlation);
+                let measured = |v: f32| (!v.is_nan()).then_some(v);
+                self.sigma_x = measured(r.centre_sigma[0]);
+                self.sigma_y = measured(r.centre_sigma[1]);
+                self.sigma_range_m = measured(r.range_sigma_m);
+                self.limb_rms_px = measured(r.limb_rms_px);
+                self.limb_coverage = measured(r.limb_coverage);
                 self.processing_time_us = Some(r.processing_time_us);
             }
             TmReport::CentreOfBrightness(r) => {
@@ -178,6 +191,11 @@ struct CsvRow<'a> {
     coarse_radius_px: Option<f32>,
     range_m: Option<f32>,
     peak_correlation: Option<f32>,
+    sigma_x: Option<f32>,
+    sigma_y: Option<f32>,
+    sigma_range_m: Option<f32>,
+    limb_rms_px: Option<f32>,
+    limb_coverage: Option<f32>,
     lit_pixels: Option<u32>,
     masked_pixels: Option<u32>,
     processing_time_us: Option<u32>,
@@ -216,6 +234,11 @@ impl<'a> CsvRow<'a> {
             coarse_radius_px: r.coarse_radius_px,
             range_m: r.range_m,
             peak_correlation: r.peak_correlation,
+            sigma_x: r.sigma_x,
+            sigma_y: r.sigma_y,
+            sigma_range_m: r.sigma_range_m,
+            limb_rms_px: r.limb_rms_px,
+            limb_coverage: r.limb_coverage,
             lit_pixels: r.lit_pixels,
             masked_pixels: r.masked_pixels,
             processing_time_us: r.processing_time_us,
@@ -426,7 +449,7 @@ mod tests {
         // An independent reader finds every column by its header name.
         let mut reader = csv::Reader::from_reader(text.as_bytes());
         let headers = reader.headers().unwrap().clone();
-        assert_eq!(headers.len(), 31);
+        assert_eq!(headers.len(), 36);
         let row = reader.records().next().unwrap().unwrap();
         let cell = |name: &str| &row[headers.iter().position(|h| h == name).unwrap()];
         assert_eq!(cell("image"), "odd, \"name\".png");

@@ -51,7 +51,9 @@ pub fn report_json(asked: &Asked<'_>, report: &IpswReport<'_>, settings: &IpswSe
     line
 }
 
+/// The 220,1's keys; the quality ones (revision 1.1) are null where the chain computed none.
 fn clamb_keys(r: &ClambReport) -> Value {
+    let q = r.quality;
     json!({
         "mode": r.mode.as_str(),
         "centre_x": r.centre_x,
@@ -66,6 +68,11 @@ fn clamb_keys(r: &ClambReport) -> Value {
         "phase_deg": r.phase_deg,
         "lit_pixels": r.lit_pixels,
         "scan_binning": r.scan_binning,
+        "sigma_x": q.map(|q| q.sigma_x_px),
+        "sigma_y": q.map(|q| q.sigma_y_px),
+        "sigma_range_m": q.map(|q| q.sigma_range_m),
+        "limb_rms_px": q.map(|q| q.limb_rms_px),
+        "limb_coverage": q.map(|q| q.limb_coverage),
     })
 }
 
