@@ -57,13 +57,14 @@ async fn demo(args: Args) -> anyhow::Result<()> {
         args.frames
     );
     println!(
-        "{:>5} {:>8} {:>6} | {:>17} {:>17} {:>7} | {:>13} | {:>15} | {:>6} {:>8} {:>8}",
+        "{:>5} {:>8} {:>6} | {:>17} {:>17} {:>7} {:>11} | {:>13} | {:>15} | {:>6} {:>8} {:>8}",
         "frame",
         "range km",
         "phase",
         "truth centre px",
         "CLAMB centre px",
         "err px",
+        "sigma x/y",
         "radius px t/e",
         "range m t/e",
         "flags",
@@ -108,7 +109,7 @@ async fn demo(args: Args) -> anyhow::Result<()> {
         sum_abs[0] += ex.abs();
         sum_abs[1] += ey.abs();
         println!(
-            "{:>5} {:>8.2} {:>6.1} | {:>8.1},{:>8.1} {:>8.1},{:>8.1} {:>7.2} | {:>6.1}/{:<6.1} | {:>7.0}/{:<7.0} | {:#06x} {:>8.1} {:>8.1}",
+            "{:>5} {:>8.2} {:>6.1} | {:>8.1},{:>8.1} {:>8.1},{:>8.1} {:>7.2} {:>5.1}/{:<5.1} | {:>6.1}/{:<6.1} | {:>7.0}/{:<7.0} | {:#06x} {:>8.1} {:>8.1}",
             index,
             t.range_m / 1e3,
             t.phase_deg,
@@ -117,6 +118,8 @@ async fn demo(args: Args) -> anyhow::Result<()> {
             r.centre[0],
             r.centre[1],
             err,
+            r.centre_sigma[0],
+            r.centre_sigma[1],
             t.radius_px,
             r.radius,
             t.range_m,
