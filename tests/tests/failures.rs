@@ -3,8 +3,6 @@
 
 mod common;
 
-use std::time::Duration;
-
 use common::*;
 use ipu_client::{IpuClient, ProcessRequest, image_parts};
 use pus::events::Event;
@@ -15,13 +13,17 @@ use pus::time::CucTime;
 use pus::tm::{ParsedTm, TmReport};
 use pus::verification::{BusyResource, FailureNotice};
 
-/// How long the link must stay quiet before a test decides no more TM is coming.
-const QUIET: Duration = Duration::from_millis(300);
-
-/// Sends `packet` and returns every TM that follows until the link is quiet.
+/// Sends `packet` and returns every TM it caused: what comes before a marker sent after it
+/// (`common::until_marker`; the TCs here are all handled by the core alone, no worker).
 async fn exchange(obc: &mut IpuClient, packet: Vec<u8>) -> Vec<ParsedTm> {
     obc.send_packet(packet).await.unwrap();
-    obc.collect_for(QUIET).await.unwrap()
+    until_marker(obc).await
+}
+
+/// [`exchange`] of `command` as the client's next TC.
+async fn exchange_tc(obc: &mut IpuClient, command: &Telecommand) -> Vec<ParsedTm> {
+    let packet = tc(obc, command);
+    exchange(obc, packet).await
 }
 
 fn types(tms: &[ParsedTm]) -> Vec<MessageType> {
@@ -37,8 +39,16 @@ fn notice_of(tm: &ParsedTm) -> FailureNotice {
     }
 }
 
-fn tc(seq: u16, command: &Telecommand) -> Vec<u8> {
-    TcBuilder::new(seq, 0x42).build(command).unwrap()
+/// A TC builder on the client's own numbering, so that request IDs (the markers' too) stay
+/// unique.
+fn builder(obc: &mut IpuClient) -> TcBuilder {
+    let seq = obc.next_sequence_count();
+    obc.set_next_sequence_count(seq + 1);
+    TcBuilder::new(seq, 0x42)
+}
+
+fn tc(obc: &mut IpuClient, command: &Telecommand) -> Vec<u8> {
+    builder(obc).build(command).unwrap()
 }
 
 #[tokio::test]
@@ -47,16 +57,16 @@ async fn malformed_tcs_get_one_acceptance_failure_each() {
     let mut obc = nominal(&ipu).await;
 
     // CRC error.
-    let mut bad_crc = tc(100, &Telecommand::Ping);
+    let mut bad_crc = tc(&mut obc, &Telecommand::Ping);
     *bad_crc.last_mut().unwrap() ^= 0xFF;
     let tms = exchange(&mut obc, bad_crc).await;
     assert_eq!(types(&tms), [MessageType::ACCEPTANCE_FAILURE]);
     assert_eq!(notice_of(&tms[0]).code(), FailureCode::CrcError);
 
     // Illegal APID.
-    let mut builder = TcBuilder::new(101, 0x42);
-    builder.apid = 0x066;
-    let tms = exchange(&mut obc, builder.build(&Telecommand::Ping).unwrap()).await;
+    let mut wrong_apid = builder(&mut obc);
+    wrong_apid.apid = 0x066;
+    let tms = exchange(&mut obc, wrong_apid.build(&Telecommand::Ping).unwrap()).await;
     assert_eq!(types(&tms), [MessageType::ACCEPTANCE_FAILURE]);
     assert_eq!(
         notice_of(&tms[0]),
@@ -64,14 +74,14 @@ async fn malformed_tcs_get_one_acceptance_failure_each() {
     );
 
     // Length field disagreeing with the bytes received.
-    let mut long = tc(102, &Telecommand::Ping);
+    let mut long = tc(&mut obc, &Telecommand::Ping);
     long.push(0);
     let tms = exchange(&mut obc, long).await;
     assert_eq!(types(&tms), [MessageType::ACCEPTANCE_FAILURE]);
     assert_eq!(notice_of(&tms[0]).code(), FailureCode::InvalidLength);
 
     // Unknown message type.
-    let unknown = TcBuilder::new(103, 0x42)
+    let unknown = builder(&mut obc)
         .build_raw(MessageType::new(17, 9), &[])
         .unwrap();
     let tms = exchange(&mut obc, unknown).await;
@@ -87,7 +97,7 @@ async fn malformed_tcs_get_one_acceptance_failure_each() {
     // Invalid application data: algorithm code 9.
     let mut app = vec![0x00, 0x01, 0x00, 0x05, 9, 0];
     app.extend([0u8; 14]);
-    let bad_algorithm = TcBuilder::new(104, 0x42)
+    let bad_algorithm = builder(&mut obc)
         .build_raw(MessageType::PERFORM_FUNCTION, &app)
         .unwrap();
     let tms = exchange(&mut obc, bad_algorithm).await;
@@ -105,7 +115,7 @@ async fn malformed_tcs_get_one_acceptance_failure_each() {
         sun: [f32::NAN, 0.0, 1.0],
         reference_image_id: 0,
     };
-    let tms = exchange(&mut obc, tc(105, &nan_sun)).await;
+    let tms = exchange_tc(&mut obc, &nan_sun).await;
     assert_eq!(types(&tms), [MessageType::ACCEPTANCE_FAILURE]);
     assert_eq!(
         notice_of(&tms[0]).code(),
@@ -113,11 +123,7 @@ async fn malformed_tcs_get_one_acceptance_failure_each() {
     );
 
     // No such image.
-    let tms = exchange(
-        &mut obc,
-        tc(106, &Telecommand::DeleteImage { image_id: 77 }),
-    )
-    .await;
+    let tms = exchange_tc(&mut obc, &Telecommand::DeleteImage { image_id: 77 }).await;
     assert_eq!(types(&tms), [MessageType::ACCEPTANCE_FAILURE]);
     assert_eq!(
         notice_of(&tms[0]),
@@ -139,7 +145,7 @@ async fn broken_transfers_are_dropped_with_13_16_and_1_8() {
     assert!(parts.len() >= 4);
 
     // First part, then part 3 (gap): 1,1 1,7 for the first; 1,1 13,16 5,x 1,8 for the gap.
-    let tms = exchange(&mut obc, tc(1, &parts[0])).await;
+    let tms = exchange_tc(&mut obc, &parts[0]).await;
     assert_eq!(
         types(&tms),
         [
@@ -147,7 +153,7 @@ async fn broken_transfers_are_dropped_with_13_16_and_1_8() {
             MessageType::COMPLETION_SUCCESS
         ]
     );
-    let tms = exchange(&mut obc, tc(2, &parts[2])).await;
+    let tms = exchange_tc(&mut obc, &parts[2]).await;
     let kinds = types(&tms);
     assert_eq!(kinds[0], MessageType::ACCEPTANCE_SUCCESS);
     assert!(
@@ -184,7 +190,7 @@ async fn broken_transfers_are_dropped_with_13_16_and_1_8() {
     assert_eq!(notice_of(failure).code(), FailureCode::PartOutOfSequence);
 
     // The transfer is gone: an intermediate part now is out of sequence, without a 13,16.
-    let tms = exchange(&mut obc, tc(3, &parts[1])).await;
+    let tms = exchange_tc(&mut obc, &parts[1]).await;
     assert_eq!(
         types(&tms),
         [
@@ -194,13 +200,13 @@ async fn broken_transfers_are_dropped_with_13_16_and_1_8() {
     );
 
     // A repeated first part on a busy transaction aborts it.
-    exchange(&mut obc, tc(4, &parts[0])).await;
-    let tms = exchange(&mut obc, tc(5, &parts[0])).await;
+    exchange_tc(&mut obc, &parts[0]).await;
+    let tms = exchange_tc(&mut obc, &parts[0]).await;
     assert!(types(&tms).contains(&MessageType::LARGE_UPLINK_ABORT));
 
     // Nothing was stored.
     let missing = Telecommand::DeleteImage { image_id: 3 };
-    let tms = exchange(&mut obc, tc(6, &missing)).await;
+    let tms = exchange_tc(&mut obc, &missing).await;
     assert_eq!(notice_of(&tms[0]).code(), FailureCode::NoSuchImage);
     ipu.shutdown();
     ipu.stopped().await;

@@ -138,18 +138,25 @@ async fn eep_packets_are_discarded_and_reported() {
             link: Link::Redundant
         })
     );
-    // The discarded ping was never answered, and both links still serve.
-    let quiet = obc.collect_for(Duration::from_millis(300)).await.unwrap();
-    assert!(
-        quiet
-            .iter()
-            .all(|tm| !matches!(tm.report, TmReport::AliveReport)),
-        "{quiet:?}"
+    // The discarded ping was never answered: a marker ping sent after it on the same link
+    // (handled in order, `common::until_marker`) gets the first TM there, before any report of
+    // the discarded one could come. Unsolicited TM follows the nominal link until the marker.
+    let marker = TcBuilder::new(501, 1).build(&Telecommand::Ping).unwrap();
+    raw.send_packet(&marker).await.unwrap();
+    let first = tokio::time::timeout(WAIT, raw.recv_packet())
+        .await
+        .expect("the marker is answered")
+        .unwrap();
+    let tm = pus::tm::parse_tm(&first).unwrap();
+    let marker_id = pus::packet::RequestId([marker[0], marker[1], marker[2], marker[3]]);
+    assert_eq!(
+        tm.report,
+        TmReport::AcceptanceSuccess {
+            request_id: marker_id
+        }
     );
+    // Both links still serve.
     obc.ping().await.unwrap();
-    raw.send_packet(&ping).await.unwrap();
-    let tm = pus::tm::parse_tm(&raw.recv_packet().await.unwrap()).unwrap();
-    assert!(matches!(tm.report, TmReport::AcceptanceSuccess { .. }));
     ipu.shutdown();
     ipu.stopped().await;
 }

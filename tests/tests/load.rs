@@ -114,17 +114,14 @@ async fn run_link(mut obc: IpuClient, image_id: u16, sun: [f32; 3]) -> (usize, u
         done, REQUESTS_PER_LINK,
         "each image request ends with one 220,1"
     );
-    // Nothing else is left for this client (only link events of the other one, unsolicited).
-    let rest = obc
-        .collect_for(std::time::Duration::from_millis(300))
-        .await
-        .unwrap();
+    // Nothing else is left for this client (only unsolicited events): what comes before a
+    // marker sent now. Every request it sent has ended, so the worker owes it nothing.
+    let rest = until_marker(&mut obc).await;
     assert!(
         rest.iter()
             .all(|tm| matches!(tm.report, TmReport::Event(_)) && tm.header.destination_id == 0),
         "{rest:?}"
     );
-    obc.ping().await.unwrap();
     (PINGS_PER_LINK, done)
 }
 

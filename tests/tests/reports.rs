@@ -2,8 +2,9 @@
 //! report too large for one packet ends its TC with 1,8 "report too large", not a lost report and
 //! a 1,7; a part after its transfer timed out is "transfer timed out"; every "busy" is a 1,2; at
 //! shutdown every TC the IPU has read is answered; the refusals the link layer suppresses reach
-//! the ground in the next refusal event; and an image beyond its algorithm's bound is refused. Absence is proven with a marker: a ping sent after, whose
-//! reports must come first.
+//! the ground in the next refusal event; and an image beyond its algorithm's bound (pixels, KLT
+//! pyramids) is refused. Absence is proven with a marker: a ping sent after, whose reports must
+//! come first (`common::until_marker`).
 
 mod common;
 
@@ -23,26 +24,6 @@ use pus::tm::{ParsedTm, TmReport, TransferState, parse_tm};
 use tokio::net::TcpStream;
 use transport::LinkId;
 use transport::client::{ClientConfig, SpwClient};
-
-/// Every TM that arrives before the 1,7 of a ping sent now (the marker), the marker's own
-/// reports excluded.
-async fn until_marker(obc: &mut IpuClient) -> Vec<ParsedTm> {
-    let marker = obc.send(&Telecommand::Ping).await.unwrap();
-    let mut before = obc.drain_pending();
-    loop {
-        let tm = obc.wait_for(WAIT, |_| true).await.expect("TM");
-        if tm.report == (TmReport::CompletionSuccess { request_id: marker }) {
-            return before;
-        }
-        let marker_report = matches!(
-            tm.report,
-            TmReport::AcceptanceSuccess { request_id } if request_id == marker
-        ) || tm.report == TmReport::AliveReport;
-        if !marker_report {
-            before.push(tm);
-        }
-    }
-}
 
 fn hk_status(tms: &[ParsedTm]) -> pus::hk::IpuStatus {
     tms.iter()
@@ -415,6 +396,57 @@ async fn an_image_beyond_its_algorithms_bound_is_refused_at_acceptance() {
         "{:?}",
         v.reports
     );
+    ipu.shutdown();
+    ipu.stopped().await;
+}
+
+#[tokio::test]
+async fn a_klt_pair_beyond_the_pyramid_bound_is_refused_naming_the_image_at_fault() {
+    let mut config = quiet_config();
+    // A bound that admits two 200 x 100 images' pyramids exactly (the estimate of ICD section
+    // 3.5), and not a column more.
+    config.limits.klt_max_pyramid_bytes =
+        ipu_service::limits::klt_pyramid_bytes(200, 100, &config.klt);
+    let ipu = start_ipu_with(config).await;
+    let mut obc = nominal(&ipu).await;
+    let sun = sun_at(30.0, 0.0);
+    obc.upload_image(1, &lambert_sphere(200, 100, 100.0, 50.0, 30.0, sun, 200.0))
+        .await
+        .unwrap();
+    obc.upload_image(2, &lambert_sphere(200, 100, 101.0, 50.5, 30.0, sun, 200.0))
+        .await
+        .unwrap();
+    obc.upload_image(3, &lambert_sphere(201, 100, 100.0, 50.0, 30.0, sun, 200.0))
+        .await
+        .unwrap();
+    obc.drain_pending(); // the "image stored" events
+    let v = execute_ok(&mut obc, &ProcessRequest::klt(2, 1).telecommand()).await;
+    assert!(
+        matches!(v.reports[..], [ref tm] if matches!(tm.report, TmReport::Klt(_))),
+        "at the bound: {:?}",
+        v.reports
+    );
+    // The image or the reference beyond the bound: 1,2 0x0108 naming it, and nothing else.
+    let too_large = FailureNotice::ImageTooLarge {
+        image_id: 3,
+        width: 201,
+        height: 100,
+    };
+    for (image, reference) in [(3, 1), (1, 3)] {
+        let v = obc
+            .execute(&ProcessRequest::klt(image, reference).telecommand(), WAIT)
+            .await
+            .unwrap();
+        assert_eq!(
+            v.outcome,
+            Outcome::Rejected(too_large),
+            "{image} on {reference}"
+        );
+        let kinds: Vec<_> = v.steps.iter().map(|tm| tm.header.message_type).collect();
+        assert_eq!(kinds, [MessageType::ACCEPTANCE_FAILURE], "the 1,2 alone");
+    }
+    let seen = until_marker(&mut obc).await;
+    assert!(seen.is_empty(), "nothing started: {seen:?}");
     ipu.shutdown();
     ipu.stopped().await;
 }

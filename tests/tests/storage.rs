@@ -307,8 +307,9 @@ async fn twenty_resets_mid_processing_lose_no_completion_and_duplicate_none() {
     assert!(stats.retrievals >= RESETS);
     // Each cut lost at least the 1,3, which came back from the store.
     assert!(stats.recovered >= u64::from(RESETS), "{stats:?}");
-    // Nothing is waiting that belongs to a request: no report came twice.
-    let left = obc.drain_pending();
+    // Nothing that belongs to a request comes again: no report came twice (what a marker
+    // sent now finds before it, retrievals' replays included).
+    let left = until_marker(&mut obc).await;
     assert!(
         !left.iter().any(|tm| matches!(
             tm.report,

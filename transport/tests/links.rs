@@ -799,7 +799,9 @@ async fn back_to_back_packets_for_longer_than_the_partial_frame_timeout_are_not_
     let wire = eop_frame(&space_packet(0, 50));
     let (first, second) = wire.split_at(30);
     nominal.send_raw(first).await.unwrap();
-    while started.elapsed() < Duration::from_millis(800) {
+    // At least ten packets and four timeouts' time, however slowly a loaded machine runs the
+    // loop (a fixed time alone could end after too few packets to show anything).
+    while packets < 10 || started.elapsed() < Duration::from_millis(800) {
         let mut chunk = second.to_vec();
         chunk.extend_from_slice(first);
         nominal.send_raw(&chunk).await.unwrap();
@@ -807,7 +809,6 @@ async fn back_to_back_packets_for_longer_than_the_partial_frame_timeout_are_not_
         packets += 1;
         tokio::time::sleep(Duration::from_millis(50)).await;
     }
-    assert!(packets >= 10, "{packets} packets");
     nominal.send_raw(second).await.unwrap();
     ipu.inbound().await;
     assert!(ipu.port(LinkId::Nominal).up);

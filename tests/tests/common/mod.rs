@@ -8,6 +8,7 @@ use std::time::Duration;
 use clamb_core::GrayImage;
 use ipu_client::IpuClient;
 use ipu_service::{RunningIpu, ServiceConfig};
+use pus::tc::Telecommand;
 use pus::tm::{ParsedTm, TmReport};
 
 pub const WAIT: Duration = Duration::from_secs(30);
@@ -70,8 +71,15 @@ pub fn lambert_sphere(
 ) -> GrayImage {
     const SS: usize = 4;
     let mut pixels = vec![0u16; width * height];
-    for y in 0..height {
-        for x in 0..width {
+    // Samples reach 3/8 px from a pixel's centre: pixels a whole pixel beyond the disc stay 0,
+    // so only the disc's bounding box is rendered (large images cost no more than small ones).
+    let span = |centre: f64, len: usize| {
+        let lo = (centre - radius - 1.0).floor().max(0.0) as usize;
+        let hi = ((centre + radius + 1.0).ceil().max(0.0) as usize).min(len);
+        lo.min(hi)..hi
+    };
+    for y in span(cy, height) {
+        for x in span(cx, width) {
             let mut sum = 0.0;
             for sy in 0..SS {
                 for sx in 0..SS {
@@ -103,6 +111,40 @@ pub fn sun_at(phase_deg: f64, azimuth_deg: f64) -> [f64; 3] {
 
 pub fn sun_f32(sun: [f64; 3]) -> [f32; 3] {
     sun.map(|v| v as f32)
+}
+
+/// Every TM that arrives before the 1,7 of a ping sent now (the marker), the marker's own
+/// reports excluded, and what was pending before it.
+///
+/// This proves that nothing else comes for the TCs sent on this link before the marker: the IPU
+/// handles a link's TCs one at a time and in order (the link's reader hands each complete packet
+/// to the core's one inbound channel and waits for it to be taken, `transport::links::deliver`;
+/// the core handles one TC at a time, `Core::on_packet`), and a TC's handler queues all its TM
+/// before the next TC is taken (`TmSender::send` never blocks; each port's queue is FIFO). The
+/// unsolicited TM a TC raises (events, the 13,16 of a dropped transfer) follows the link of the
+/// last valid TC, so it comes before the marker too while this client is the only one sending.
+/// What the processing worker reports later (220,x, 1,7 of a process-image) is not covered.
+///
+/// The marker takes the client's next sequence count: packets built elsewhere must not reuse the
+/// client's counts (their request IDs would be taken for the marker's).
+pub async fn until_marker(obc: &mut IpuClient) -> Vec<ParsedTm> {
+    let marker = obc.send(&Telecommand::Ping).await.expect("marker sent");
+    let mut before = obc.drain_pending();
+    // The marker's 17,2 is the TM right after its 1,1 (the core sends a ping's three reports
+    // in one go).
+    let mut accepted = false;
+    loop {
+        let tm = obc
+            .wait_for(WAIT, |_| true)
+            .await
+            .expect("the marker's 1,7");
+        match tm.report {
+            TmReport::CompletionSuccess { request_id } if request_id == marker => return before,
+            TmReport::AcceptanceSuccess { request_id } if request_id == marker => accepted = true,
+            TmReport::AliveReport if accepted => accepted = false,
+            _ => before.push(tm),
+        }
+    }
 }
 
 /// The 220,1 of a list of TM, if there is one.
