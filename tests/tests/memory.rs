@@ -2,8 +2,9 @@
 //! the default configuration run through the IPU, and what they took is returned to the
 //! allocator when they end (the issue found a 65 535 x 128 KLT pair leaving 200 MB resident).
 //!
-//! - KLT on two 65 535 x 128 images: the largest pyramids the default `klt_max_pyramid_bytes`
-//!   admits (the border of two tracking windows per side weighs most on a flat image);
+//! - KLT on two 65 535 x 128 images: of every image the default limits admit, the one whose
+//!   pyramids the ICD's estimate makes largest (the border of two tracking windows per side
+//!   weighs most on a flat image), within the default `klt_max_pyramid_bytes`;
 //! - CLAMB on a 4096 x 2048 8-bit image, the largest it may take: its pixels are exactly
 //!   `clamb_max_pixels` and its record exactly `max_image_record_len` (a row more is refused).
 //!
