@@ -122,6 +122,9 @@ async fn run_link(mut obc: IpuClient, image_id: u16, sun: [f32; 3]) -> (usize, u
             .all(|tm| matches!(tm.report, TmReport::Event(_)) && tm.header.destination_id == 0),
         "{rest:?}"
     );
+    // An orderly close, complete before the next connection to this link: a client dropped
+    // without one may still look live to the IPU, which then refuses the newcomer (ICD 1.1).
+    obc.close().await;
     (PINGS_PER_LINK, done)
 }
 

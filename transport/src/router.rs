@@ -12,8 +12,9 @@
 //! - when a link is lost, everything still queued for it (and the batch that was being written) moves
 //!   to its partner or to the hold queue, in order, and the active link switches to the partner;
 //! - all TM held (link queues and hold queue together) is bounded by `depth`. When a new TM would
-//!   exceed it, the oldest unsolicited TM is dropped; if only replies are held, the oldest reply is
-//!   dropped. The newest TM is always accepted. The batch a writer has in flight is outside the
+//!   exceed it, the oldest unsolicited TM is dropped; if only replies are held, the oldest reply of
+//!   the queue that holds the most is dropped (a link that does not read pays for its own backlog,
+//!   not with its partner's replies). The newest TM is always accepted. The batch a writer has in flight is outside the
 //!   queues; when it comes back from a lost link the same rule trims the total to `depth`;
 //! - the raw-CCSDS ground port is outside the pair: it gets replies to its own TCs and a copy of every
 //!   unsolicited TM while it is connected, in its own queue bounded by `depth` (oldest dropped). TM
@@ -323,24 +324,36 @@ impl Router {
         wake
     }
 
-    /// Drops the oldest unsolicited TM held for the pair, or the oldest TM if all are replies.
+    /// Drops the oldest unsolicited TM held for the pair or, if all are replies, the oldest of the
+    /// queue holding the most (ties: the one whose oldest is older). Every queue is in submission
+    /// order, so its oldest is its front.
     fn drop_oldest(&mut self, events: &mut Vec<LinkEvent>) {
         let [nominal, redundant, _] = &mut self.slots;
         let queues = [&mut nominal.queue, &mut redundant.queue, &mut self.hold];
-        let oldest_in = |queues: &[&mut VecDeque<QueuedTm>; 3], unsolicited_only: bool| {
+        let oldest_unsolicited = queues
+            .iter()
+            .enumerate()
+            .filter_map(|(q, queue)| {
+                queue
+                    .iter()
+                    .position(|tm| tm.route == Route::Unsolicited)
+                    .map(|pos| (queue[pos].seq, q, pos))
+            })
+            .min()
+            .map(|(_, q, pos)| (q, pos));
+        let front_of_longest = || {
             queues
                 .iter()
                 .enumerate()
                 .filter_map(|(q, queue)| {
-                    queue
-                        .iter()
-                        .position(|tm| !unsolicited_only || tm.route == Route::Unsolicited)
-                        .map(|pos| (queue[pos].seq, q, pos))
+                    let front = queue.front()?;
+                    Some((queue.len(), std::cmp::Reverse(front.seq), q))
                 })
-                .min()
+                .max()
+                .map(|(_, _, q)| (q, 0))
         };
-        let victim = oldest_in(&queues, true).or_else(|| oldest_in(&queues, false));
-        if let Some((_, q, pos)) = victim
+        let victim = oldest_unsolicited.or_else(front_of_longest);
+        if let Some((q, pos)) = victim
             && let Some(old) = queues[q].remove(pos)
         {
             self.dropped += 1;
@@ -546,6 +559,26 @@ mod tests {
                 Route::ReplyTo(LinkId::Nominal)
             ]
         );
+    }
+
+    #[test]
+    fn a_backlog_of_replies_on_a_link_that_does_not_read_does_not_evict_its_partners_replies() {
+        let mut router = Router::new(4, GRACE);
+        let mut events = Vec::new();
+        let _deaf = connect(&mut router, LinkId::Nominal, &mut events).unwrap();
+        let redundant = connect(&mut router, LinkId::Redundant, &mut events).unwrap();
+        for byte in 1..=3 {
+            router.submit(Route::ReplyTo(LinkId::Nominal), tm(byte), &mut events);
+        }
+        // The partner's reply, then the deaf link's flood goes on: its own oldest go.
+        router.submit(Route::ReplyTo(LinkId::Redundant), tm(10), &mut events);
+        for byte in 4..=9 {
+            router.submit(Route::ReplyTo(LinkId::Nominal), tm(byte), &mut events);
+        }
+        assert_eq!(router.held(), 4);
+        assert_eq!(router.dropped(), 6);
+        assert_eq!(drain(&mut router, LinkId::Redundant, redundant), vec![10]);
+        assert_eq!(router.queued(LinkId::Nominal), 3);
     }
 
     #[test]
