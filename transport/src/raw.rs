@@ -103,11 +103,40 @@ impl Encoder<Bytes> for CcsdsStreamCodec {
 mod tests {
     use super::*;
 
-    /// A TC[17,1] to APID 0x065, 13 bytes, ending in its CRC-16/CCITT-FALSE (0xF03F, computed
-    /// independently); the codec splits on the primary header's length and does not check it.
+    /// A TC[17,1] to APID 0x065, 13 bytes, ending in its CRC-16/CCITT-FALSE (0xF03F, checked by
+    /// [`ping_ends_in_its_crc`]); the codec splits on the primary header's length and does not
+    /// check it.
     const PING: [u8; 13] = [
         0x18, 0x65, 0xC0, 0x00, 0x00, 0x06, 0x2F, 0x11, 0x01, 0x00, 0x00, 0xF0, 0x3F,
     ];
+
+    /// CRC-16/CCITT-FALSE bit by bit (poly 0x1021, init 0xFFFF, no reflection), as the ICD
+    /// defines it (docs/icd.md section 2): written here so the check shares no code with `pus`.
+    fn crc16_ccitt_false(bytes: &[u8]) -> u16 {
+        let mut crc = 0xFFFF_u16;
+        for &byte in bytes {
+            crc ^= u16::from(byte) << 8;
+            for _ in 0..8 {
+                crc = if crc & 0x8000 != 0 {
+                    (crc << 1) ^ 0x1021
+                } else {
+                    crc << 1
+                };
+            }
+        }
+        crc
+    }
+
+    #[test]
+    fn ping_ends_in_its_crc() {
+        // The catalogue check value of CRC-16/CCITT-FALSE.
+        assert_eq!(crc16_ccitt_false(b"123456789"), 0x29B1);
+        let (body, crc) = PING.split_at(PING.len() - 2);
+        assert_eq!(crc16_ccitt_false(body), 0xF03F);
+        assert_eq!(crc, 0xF03F_u16.to_be_bytes());
+        // The length field: 13 octets = 7 + 6, the data field's length minus one.
+        assert_eq!(space_packet_len(&PING[..6].try_into().unwrap()), PING.len());
+    }
 
     #[test]
     fn splits_back_to_back_packets() {
