@@ -11,6 +11,7 @@ use clamb_core::cob::CobConfig;
 use clamb_core::config::ClambConfig;
 use clamb_core::klt::KltConfig;
 
+use crate::calibration::CalibrationSettings;
 use crate::core::CoreConfig;
 use crate::limits::RequestLimits;
 
@@ -31,6 +32,8 @@ pub struct ServiceConfig {
     pub packet_store: PacketStoreSettings,
     /// `[limits]`: memory per processing request.
     pub limits: LimitSettings,
+    /// `[calibration]`: the bias, gain and defective-pixel files CLAMB's preprocessing applies.
+    pub calibration: CalibrationSettings,
     /// CLAMB settings; those that are PUS parameters are the parameters' initial values (ST[20]).
     pub clamb: ClambConfig,
     /// Centre of brightness with masking.
@@ -318,6 +321,14 @@ impl ServiceConfig {
         self.clamb
             .validate()
             .map_err(|e| ConfigError::Invalid(format!("clamb: {e}")))?;
+        let c = &self.calibration;
+        if (c.bias.is_some() || c.gain.is_some()) && (c.width == 0 || c.height == 0) {
+            return Err(ConfigError::Invalid(
+                "calibration.width and calibration.height (the detector's size) must be given \
+                 with a bias or gain matrix"
+                    .into(),
+            ));
+        }
         let l = &self.links;
         if l.partial_frame_timeout_ms == 0 {
             return Err(ConfigError::Invalid(

@@ -7,6 +7,7 @@
 
 #![warn(missing_docs)]
 
+pub mod calibration;
 pub mod clock;
 pub mod config;
 pub mod core;
@@ -62,16 +63,22 @@ impl RunningIpu {
 }
 
 /// Binds the links and starts the IPU running the flight algorithms (`clamb-core`), with the PUS
-/// parameters initialised from `config.clamb`. The plans the algorithms make for an image larger
-/// than `config.limits.retain_plan_max_pixels` are dropped when its request ends.
+/// parameters initialised from `config.clamb` and CLAMB calibrated by the files of
+/// `config.calibration` (read here: a file that cannot be used is an `InvalidInput` error naming
+/// it). The plans the algorithms make for an image larger than
+/// `config.limits.retain_plan_max_pixels` are dropped when its request ends.
 pub async fn start_ipsw(config: &ServiceConfig) -> std::io::Result<RunningIpu> {
     let settings = clamb_core::IpswSettings {
         clamb: config.clamb.clone(),
         cob: config.cob.clone(),
         klt: config.klt.clone(),
     };
+    let calibration = config
+        .calibration
+        .load()
+        .map_err(|e| std::io::Error::new(std::io::ErrorKind::InvalidInput, e.to_string()))?;
     let processor = limits::ReleasingProcessor::new(
-        move || processing::IpswProcessor::new(settings.clone()),
+        move || processing::IpswProcessor::new(settings.clone(), calibration.clone()),
         config.limits.retain_plan_max_pixels,
     );
     start(

@@ -107,7 +107,7 @@ fn main() -> anyhow::Result<()> {
     runtime.block_on(async {
         let ipu = ipu_service::start_ipsw(&config)
             .await
-            .context("binding the SpaceWire link listeners")?;
+            .context("starting the IPU (binding the links, reading the calibration files)")?;
         let token = ipu.shutdown_token();
         tokio::spawn(async move {
             wait_for_signal().await;

@@ -8,7 +8,8 @@ use clamb_core::cob::{CobError, CobFlags};
 use clamb_core::config::{BodyConfig, ClambConfig, DistortionConfig};
 use clamb_core::klt::{KltError, KltFlags};
 use clamb_core::{
-    CancelToken, GrayImage, Ipsw, IpswError, IpswReport, IpswRequest, IpswSettings, Vec3,
+    Calibration, CancelToken, GrayImage, Ipsw, IpswError, IpswReport, IpswRequest, IpswSettings,
+    Vec3,
 };
 use pus::ids::{Algorithm, AlgorithmReason, Target};
 use pus::params::Parameters;
@@ -66,11 +67,12 @@ pub struct IpswProcessor {
 
 impl IpswProcessor {
     /// A processor whose requests run with `base`, their PUS parameters applied
-    /// ([`request_settings`]).
-    pub fn new(base: IpswSettings) -> Self {
+    /// ([`request_settings`]), CLAMB's preprocessing applying `calibration` (the identity for
+    /// none).
+    pub fn new(base: IpswSettings, calibration: Calibration) -> Self {
         Self {
             base,
-            ipsw: Ipsw::new(),
+            ipsw: Ipsw::with_calibration(calibration),
         }
     }
 }
@@ -380,11 +382,101 @@ mod tests {
     }
 
     fn reason_of(job: &ProcessJob) -> Option<u16> {
-        let mut processor = IpswProcessor::new(IpswSettings::default());
+        let mut processor = IpswProcessor::new(IpswSettings::default(), Calibration::identity());
         match processor.process(job, &CancelToken::new()) {
             Err(ProcessFailure::Algorithm { reason }) => Some(reason.value()),
             _ => None,
         }
+    }
+
+    /// Every PUS parameter of the CLAMB configuration set to a value no other one has and no
+    /// default has: a parameter mapped to another field, or two swapped, shows as a wrong value.
+    #[test]
+    fn request_settings_maps_each_parameter_to_its_own_field() {
+        let parameters = Parameters {
+            bright_pixel_threshold: 37,
+            radius_factor_min: 0.6,
+            radius_factor_max: 1.7,
+            radius_factor_count: 13,
+            binning: 3,
+            morphological_opening: false,
+            didymos_diameter_m: 800.0,
+            dimorphos_diameter_m: 160.0,
+            field_of_view_deg: 7.25,
+            distortion_k: [0.011, -0.022, 0.033],
+            distortion_p: [0.0044, -0.0055],
+            ..Parameters::default()
+        };
+        let base = IpswSettings::default();
+        let clamb = request_settings(&base, &parameters).clamb;
+        // Written out from the values above (f32 widened), not from the mapping.
+        assert_eq!(clamb.bright_threshold, 37.0);
+        assert_eq!(clamb.radius_factor_min, f64::from(0.6_f32));
+        assert_eq!(clamb.radius_factor_max, f64::from(1.7_f32));
+        assert_eq!(clamb.radius_count, 13);
+        assert_eq!(clamb.binning, 3);
+        assert!(!clamb.opening);
+        assert_eq!(clamb.camera.fov_deg, 7.25);
+        let d = clamb.camera.distortion;
+        assert_eq!(
+            [d.k1, d.k2, d.k3, d.p1, d.p2],
+            [0.011_f32, -0.022, 0.033, 0.0044, -0.0055].map(f64::from)
+        );
+        // The diameters set the mean size and keep each body's shape: Didymos 765 m mean, 850 m
+        // across the equator (BodyConfig::DIDYMOS), so 800 m mean is 800 x 850 / 765 m across.
+        assert_eq!(clamb.didymos.mean_diameter_m, 800.0);
+        assert!((clamb.didymos.equatorial_diameter_m - 800.0 * 850.0 / 765.0).abs() < 1e-9);
+        assert_eq!(clamb.dimorphos.mean_diameter_m, 160.0);
+        assert!((clamb.dimorphos.equatorial_diameter_m - 160.0 * 175.5 / 151.0).abs() < 1e-9);
+        // What no parameter covers is the base's.
+        let untouched = ClambConfig {
+            bright_threshold: clamb.bright_threshold,
+            radius_factor_min: clamb.radius_factor_min,
+            radius_factor_max: clamb.radius_factor_max,
+            radius_count: clamb.radius_count,
+            binning: clamb.binning,
+            opening: clamb.opening,
+            didymos: clamb.didymos,
+            dimorphos: clamb.dimorphos,
+            camera: clamb_core::config::CameraConfig {
+                fov_deg: clamb.camera.fov_deg,
+                distortion: clamb.camera.distortion,
+                ..base.clamb.camera
+            },
+            ..base.clamb.clone()
+        };
+        assert_eq!(clamb, untouched);
+    }
+
+    /// A fresh IPU's parameters are the ICD's defaults (docs/icd.md section 3.9, written out
+    /// here), and mapped back they give the configuration they came from.
+    #[test]
+    fn initial_parameters_are_the_icd_defaults_and_map_back_to_their_configuration() {
+        let base = ClambConfig::default();
+        let p = initial_parameters(&base);
+        assert_eq!(p.bright_pixel_threshold, 20);
+        assert_eq!((p.radius_factor_min, p.radius_factor_max), (0.75, 1.25));
+        assert_eq!(p.radius_factor_count, 9);
+        assert_eq!(p.binning, 1);
+        assert!(p.morphological_opening);
+        assert_eq!(
+            (p.didymos_diameter_m, p.dimorphos_diameter_m),
+            (765.0, 151.0)
+        );
+        assert_eq!(p.field_of_view_deg, 5.5);
+        assert_eq!((p.distortion_k, p.distortion_p), ([0.0; 3], [0.0; 2]));
+        assert_eq!(p, Parameters::default());
+        let settings = IpswSettings::default();
+        let mut mapped = request_settings(&settings, &p);
+        // The equatorial diameters come back through the mean one and the shape's ratio.
+        let (didymos, dimorphos) = (mapped.clamb.didymos, mapped.clamb.dimorphos);
+        assert!((didymos.equatorial_diameter_m - 850.0).abs() < 1e-9);
+        assert!((dimorphos.equatorial_diameter_m - 175.5).abs() < 1e-9);
+        mapped.clamb.didymos = settings.clamb.didymos;
+        mapped.clamb.dimorphos = settings.clamb.dimorphos;
+        assert_eq!(mapped, settings);
+        // The flight profile's binning becomes the BINNING parameter.
+        assert_eq!(initial_parameters(&ClambConfig::flight()).binning, 2);
     }
 
     // The expected values are the ICD's (docs/icd.md, section 3.2), written out as the ground reads them.

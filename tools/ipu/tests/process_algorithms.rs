@@ -1,14 +1,15 @@
-//! `ipu process --algorithm cob|klt` (the binary, run as a user would) against the clamb-core
-//! processors run directly on the same images, against analytic truth (Lambert spheres of known
-//! centre; a smooth texture shifted by a known sub-pixel amount), against an in-process IPU
-//! service (TC 8,1 gives the same result), and `ipu replay` with both algorithms against
-//! `ipu process`. Bad input: an empty image, one body when the moon is asked, a flat reference,
-//! a reference of another size, options that do not apply.
+//! `ipu process --algorithm clamb|cob|klt` (the binary, run as a user would) against the
+//! clamb-core processors run directly on the same images, against analytic truth (Lambert spheres
+//! of known centre, radius and range; a smooth texture shifted by a known sub-pixel amount),
+//! against an in-process IPU service (TC 8,1 gives the same result), and `ipu replay` with every
+//! algorithm against `ipu process`. Bad input: an empty image, one body when the moon is asked, a
+//! flat reference, a reference of another size, options that do not apply.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use clamb_core::cob::{CobConfig, CobProcessor};
+use clamb_core::config::BodyConfig;
 use clamb_core::geometry::focal_length_px;
 use clamb_core::klt::{KltConfig, KltTracker};
 use clamb_core::{BitDepth, CancelToken, GrayImage, Target, Vec3};
@@ -661,4 +662,312 @@ async fn the_service_and_replay_give_what_process_gives() {
     ));
     service.shutdown();
     service.stopped().await;
+}
+
+/// Bounds on CLAMB's error against the analytic geometry of Didymos alone and of Didymos beside
+/// Dimorphos (the improved chain blanks the moon), at most twice the worst of the two measured
+/// (`cargo test -p ipu-tools --test process_algorithms clamb -- --nocapture` prints them):
+/// centre 0.38 px, radius 0.37 px, range 0.93 % (the same on both frames).
+const CLAMB_CENTRE_BOUND_PX: f64 = 0.75;
+const CLAMB_RADIUS_BOUND_PX: f64 = 0.74;
+const CLAMB_RANGE_BOUND: f64 = 0.0185;
+
+/// `ipu process`, `ipu replay` and TC 8,1 on the same CLAMB frames give the same 220,1, and it is
+/// the scene's geometry: the centre of the drawn sphere, its limb radius scaled to Didymos' mean
+/// size (the default target's outline is its equator, `BodyConfig::DIDYMOS`), and the range at
+/// which that limb subtends its radius at the default 5.5 deg field.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn clamb_process_replay_and_the_service_agree_and_match_the_truth() {
+    let dir = tempfile::tempdir().unwrap();
+    let frames = [
+        ("single.png", spheres(&[DIDYMOS], sun_f64())),
+        ("pair.png", spheres(&[DIDYMOS, DIMORPHOS], sun_f64())),
+    ];
+    let paths: Vec<PathBuf> = frames
+        .iter()
+        .map(|(name, image)| write(dir.path(), name, image))
+        .collect();
+    let sun = sun_arg();
+    let mut args = vec!["process", "--sun", &sun, "--json"];
+    args.extend(paths.iter().map(|path| p(path)));
+    let run = ipu(&args);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    assert_eq!(run.lines.len(), 2);
+
+    let didymos = BodyConfig::DIDYMOS;
+    let (cx, cy, limb) = DIDYMOS;
+    let radius = limb * didymos.mean_diameter_m / didymos.equatorial_diameter_m;
+    let range = didymos.equatorial_diameter_m / 2.0 * focal_length_px(5.5, SIDE) / limb;
+    for (line, (name, _)) in run.lines.iter().zip(&frames) {
+        assert_eq!(line["algorithm"], "clamb");
+        assert_eq!(line["valid"], true, "{line}");
+        assert_eq!(line["sun_estimated"], false);
+        let (dx, dy) = (num(line, "centre_x") - cx, num(line, "centre_y") - cy);
+        let dr = num(line, "radius_px") - radius;
+        let drange = (num(line, "range_m") - range) / range;
+        println!(
+            "clamb {name}: centre error ({dx:+.3}, {dy:+.3}) px, radius {dr:+.3} px, range {:+.3} %",
+            100.0 * drange
+        );
+        assert!(dx.hypot(dy) < CLAMB_CENTRE_BOUND_PX, "{name}: ({dx}, {dy})");
+        assert!(dr.abs() < CLAMB_RADIUS_BOUND_PX, "{name}: radius {dr}");
+        assert!(drange.abs() < CLAMB_RANGE_BOUND, "{name}: range {drange}");
+    }
+    // The moon is blanked in the pair, and said so; the single frame has nothing to blank.
+    let masked = pus::tm::Validity::OTHER_BODY_MASKED.bits();
+    assert_eq!(
+        run.lines[0]["validity"].as_u64().unwrap() & u64::from(masked),
+        0
+    );
+    assert_ne!(
+        run.lines[1]["validity"].as_u64().unwrap() & u64::from(masked),
+        0
+    );
+
+    let service = ipu_service::start_ipsw(&quiet_config()).await.unwrap();
+    let mut client = IpuClient::connect(service.addrs.nominal).await.unwrap();
+    client.ping().await.unwrap();
+    client.drain_pending();
+    for (n, ((_, image), cli)) in frames.iter().zip(&run.lines).enumerate() {
+        let id = 1 + n as u16;
+        client.upload_image(id, image).await.unwrap();
+        let result = client
+            .process(ProcessRequest::clamb(id, SUN_F32))
+            .await
+            .unwrap();
+        let TmReport::Clamb(r) = result.report else {
+            panic!("not a 220,1: {:?}", result.report);
+        };
+        assert_eq!(r.centre, [f32_of(cli, "centre_x"), f32_of(cli, "centre_y")]);
+        assert_eq!(r.radius, f32_of(cli, "radius_px"));
+        assert_eq!(r.coarse_radius, f32_of(cli, "coarse_radius_px"));
+        assert_eq!(r.apparent_range_m, f32_of(cli, "range_m"));
+        assert_eq!(Some(u64::from(r.validity.bits())), cli["validity"].as_u64());
+        // The score's last bits depend on FFT summation order (each side plans its own FFTs).
+        assert!((r.peak_correlation - f32_of(cli, "peak_correlation")).abs() < 1e-5);
+    }
+    client.close().await;
+
+    let out = dir.path().join("replay-clamb");
+    let mut config = ReplayConfig::new(service.addrs.redundant, paths.clone(), out.clone());
+    config.sun = SunChoice::Fixed(SUN_F32);
+    let summary = replay::replay(&config).await.unwrap();
+    assert_eq!((summary.ok, summary.failed), (2, 0));
+    let records = replay::load_results(&out.join(replay::RESULTS_JSONL)).unwrap();
+    for (record, cli) in records.iter().zip(&run.lines) {
+        assert_eq!(record.algorithm, "clamb");
+        assert_eq!(record.centre_x, Some(f32_of(cli, "centre_x")));
+        assert_eq!(record.centre_y, Some(f32_of(cli, "centre_y")));
+        assert_eq!(record.radius_px, Some(f32_of(cli, "radius_px")));
+        assert_eq!(record.range_m, Some(f32_of(cli, "range_m")));
+        assert_eq!(record.validity.map(u64::from), cli["validity"].as_u64());
+    }
+    service.shutdown();
+    service.stopped().await;
+}
+
+/// The camera calibration of [`calibration_files_mean_the_same_to_process_and_the_service`]: a
+/// gain that differs between the image's halves, a bias band over the sky at the left border,
+/// and a dead 6-pixel row segment inside the lit disc.
+struct CameraFiles {
+    bias: Vec<f32>,
+    gain: Vec<f32>,
+    dead: Vec<(usize, usize)>,
+}
+
+impl CameraFiles {
+    fn new() -> Self {
+        let (cx, cy, _) = DIDYMOS;
+        Self {
+            // 30 DN over the 40 leftmost columns: above the 20 DN bright threshold.
+            bias: (0..SIDE * SIDE)
+                .map(|i| if i % SIDE < 40 { 30.0 } else { 0.0 })
+                .collect(),
+            gain: (0..SIDE * SIDE)
+                .map(|i| if i / SIDE < SIDE / 2 { 0.8 } else { 1.25 })
+                .collect(),
+            // On the sun-facing side of Didymos (the sun is towards +x).
+            dead: (0..6)
+                .map(|k| (cx as usize + 20 + k, cy as usize - 5))
+                .collect(),
+        }
+    }
+
+    /// What the detector reads of `scene`: `raw = scene / gain + bias`, the dead pixels 0, so
+    /// that the calibration `(raw - bias) x gain` gives the scene back (to the DN rounding).
+    fn raw(&self, scene: &GrayImage) -> GrayImage {
+        let mut pixels: Vec<u16> = scene
+            .pixels()
+            .iter()
+            .zip(self.bias.iter().zip(&self.gain))
+            .map(|(&s, (&b, &g))| (f32::from(s) / g + b).round().clamp(0.0, 255.0) as u16)
+            .collect();
+        for &(x, y) in &self.dead {
+            pixels[y * SIDE + x] = 0;
+        }
+        GrayImage::new(SIDE, SIDE, BitDepth::Eight, pixels).unwrap()
+    }
+
+    /// The three files, in the formats of `clamb_core::calibration`.
+    fn write(&self, dir: &Path) -> [PathBuf; 3] {
+        let matrix =
+            |values: &[f32]| -> Vec<u8> { values.iter().flat_map(|v| v.to_le_bytes()).collect() };
+        let paths = [
+            dir.join("bias.f32"),
+            dir.join("gain.f32"),
+            dir.join("bad_pixels.csv"),
+        ];
+        std::fs::write(&paths[0], matrix(&self.bias)).unwrap();
+        std::fs::write(&paths[1], matrix(&self.gain)).unwrap();
+        let list: String = self
+            .dead
+            .iter()
+            .map(|(x, y)| format!("{x},{y}\n"))
+            .collect();
+        std::fs::write(&paths[2], format!("# dead pixels\n{list}")).unwrap();
+        paths
+    }
+
+    fn calibration(&self) -> clamb_core::Calibration {
+        clamb_core::Calibration {
+            bias: Some(self.bias.clone()),
+            gain: Some(self.gain.clone()),
+            bad_pixels: self.dead.clone(),
+        }
+    }
+}
+
+/// Bound on the calibrated CLAMB centre's error against the scene's geometry, twice the measured
+/// (`cargo test -p ipu-tools --test process_algorithms calibration -- --nocapture`): 0.38 px.
+const CALIBRATED_CENTRE_BOUND_PX: f64 = 0.76;
+
+/// `ipu process --bias --gain --bad-pixels` and an IPU whose configuration names the same files
+/// (`[calibration]`) give the same 220,1, which is clamb-core's with that calibration and the
+/// scene's geometry; without the calibration the result is another one. The IPU refuses a CLAMB
+/// image of another size than its calibration with the ICD's reason "invalid configuration", and
+/// does not start on a calibration file it cannot read.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn calibration_files_mean_the_same_to_process_and_the_service() {
+    let dir = tempfile::tempdir().unwrap();
+    let files = CameraFiles::new();
+    let scene = spheres(&[DIDYMOS], sun_f64());
+    let raw = files.raw(&scene);
+    let raw_path = write(dir.path(), "raw.png", &raw);
+    let [bias, gain, bad] = files.write(dir.path());
+    let sun = sun_arg();
+    let run = ipu(&[
+        "process",
+        "--sun",
+        &sun,
+        "--bias",
+        p(&bias),
+        "--gain",
+        p(&gain),
+        "--bad-pixels",
+        p(&bad),
+        "--json",
+        p(&raw_path),
+    ]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    let cli = &run.lines[0];
+    assert_eq!(cli["valid"], true, "{cli}");
+
+    let sun_vec = Vec3::new(sun_f64()[0], sun_f64()[1], sun_f64()[2]);
+    let direct = |calibration: clamb_core::Calibration| {
+        clamb_core::Clamb::with_calibration(
+            &clamb_core::ClambConfig::default(),
+            SIDE,
+            SIDE,
+            calibration,
+        )
+        .unwrap()
+        .process(&raw, Some(sun_vec), &CancelToken::new())
+    };
+    let calibrated = direct(files.calibration()).unwrap();
+    assert_eq!(num(cli, "centre_x"), calibrated.centre_x);
+    assert_eq!(num(cli, "centre_y"), calibrated.centre_y);
+    assert_eq!(num(cli, "radius_px"), calibrated.radius_px);
+    // Each file matters: without any one of them CLAMB measures something else.
+    let without = [
+        clamb_core::Calibration {
+            bias: None,
+            ..files.calibration()
+        },
+        clamb_core::Calibration {
+            gain: None,
+            ..files.calibration()
+        },
+        clamb_core::Calibration {
+            bad_pixels: Vec::new(),
+            ..files.calibration()
+        },
+    ];
+    for (what, calibration) in ["bias", "gain", "bad pixels"].iter().zip(without) {
+        let other = direct(calibration).map(|r| (r.centre_x, r.centre_y, r.radius_px));
+        assert_ne!(
+            other,
+            Ok((
+                calibrated.centre_x,
+                calibrated.centre_y,
+                calibrated.radius_px
+            )),
+            "without the {what}"
+        );
+    }
+    let (cx, cy, _) = DIDYMOS;
+    let (dx, dy) = (calibrated.centre_x - cx, calibrated.centre_y - cy);
+    println!("calibration: centre error ({dx:+.3}, {dy:+.3}) px");
+    assert!(dx.hypot(dy) < CALIBRATED_CENTRE_BOUND_PX, "({dx}, {dy})");
+
+    let mut config = quiet_config();
+    config.calibration = ipu_service::calibration::CalibrationSettings {
+        bias: Some(bias.clone()),
+        gain: Some(gain),
+        bad_pixels: Some(bad),
+        width: SIDE,
+        height: SIDE,
+    };
+    let service = ipu_service::start_ipsw(&config).await.unwrap();
+    let mut client = IpuClient::connect(service.addrs.nominal).await.unwrap();
+    client.ping().await.unwrap();
+    client.upload_image(1, &raw).await.unwrap();
+    let result = client
+        .process(ProcessRequest::clamb(1, SUN_F32))
+        .await
+        .unwrap();
+    let TmReport::Clamb(r) = result.report else {
+        panic!("not a 220,1: {:?}", result.report);
+    };
+    assert_eq!(r.centre, [f32_of(cli, "centre_x"), f32_of(cli, "centre_y")]);
+    assert_eq!(r.radius, f32_of(cli, "radius_px"));
+    assert_eq!(r.apparent_range_m, f32_of(cli, "range_m"));
+    // An image of another size than the calibration: 1,8 algorithm failure (0x0020), reason
+    // invalid configuration (0x0100, docs/icd.md section 3.2).
+    let small = GrayImage::new(
+        128,
+        128,
+        BitDepth::Eight,
+        scene.pixels()[..128 * 128].to_vec(),
+    )
+    .unwrap();
+    client.upload_image(2, &small).await.unwrap();
+    match client.process(ProcessRequest::clamb(2, SUN_F32)).await {
+        Err(ipu_client::ClientError::Failed(notice)) => assert_eq!(
+            notice,
+            pus::failure::FailureNotice::AlgorithmFailure { reason: 0x0100 }
+        ),
+        other => panic!("expected 1,8 invalid configuration, got {other:?}"),
+    }
+    client.close().await;
+    service.shutdown();
+    service.stopped().await;
+
+    // A file that cannot be read: the IPU does not start, and says which file.
+    config.calibration.bias = Some(dir.path().join("missing.f32"));
+    let error = match ipu_service::start_ipsw(&config).await {
+        Ok(_) => panic!("started without its bias file"),
+        Err(error) => error,
+    };
+    assert_eq!(error.kind(), std::io::ErrorKind::InvalidInput);
+    assert!(error.to_string().contains("missing.f32"), "{error}");
 }

@@ -197,11 +197,11 @@ fn folder_calibration(dir: &std::path::Path) -> anyhow::Result<clamb_core::Calib
             .with_context(|| format!("{}: no {key}", header.display()))
     };
     let existing = |name: &str| Some(dir.join(name)).filter(|p| p.exists());
-    super::process::load_calibration_files(
+    Ok(ipu_service::calibration::load_calibration_files(
         existing("bias.f32").as_deref(),
         existing("gain.f32").as_deref(),
         existing("bad_pixels.csv").as_deref(),
         side("width")?,
         side("height")?,
-    )
+    )?)
 }

@@ -17,7 +17,6 @@ mod output;
 mod settings;
 
 pub use output::mean_displacement;
-pub use settings::load_calibration_files;
 
 use std::fs::File;
 use std::io::{BufWriter, Write};
@@ -28,6 +27,7 @@ use clamb_core::{
     Algorithm, CancelToken, ClambMode, GrayImage, Ipsw, IpswReport, IpswRequest, IpswSettings,
     Target, Vec3,
 };
+use ipu_service::calibration::load_calibration_files;
 use serde_json::json;
 
 use super::common::{Completion, error_line, parse_direction, parse_position, parse_sun};

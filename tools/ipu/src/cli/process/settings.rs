@@ -8,8 +8,7 @@ use std::fs;
 use std::path::Path;
 
 use anyhow::{Context, Result};
-use clamb_core::calibration::{parse_bad_pixels, parse_matrix_f32_le};
-use clamb_core::{Calibration, ClambConfig, IpswSettings};
+use clamb_core::{ClambConfig, IpswSettings};
 use ipu_service::processing::{initial_parameters, request_settings};
 
 use super::{ProcessArgs, ProfileArg};
@@ -73,36 +72,4 @@ fn merge(base: &mut toml::Table, over: toml::Table) {
             }
         }
     }
-}
-
-/// Reads calibration files in the formats of `clamb_core::calibration` (raw little-endian f32
-/// matrices of `width x height`, an `x,y` bad-pixel list); each one absent is the identity.
-pub fn load_calibration_files(
-    bias: Option<&Path>,
-    gain: Option<&Path>,
-    bad_pixels: Option<&Path>,
-    width: usize,
-    height: usize,
-) -> Result<Calibration> {
-    let matrix = |what: &'static str, path: Option<&Path>| -> Result<Option<Vec<f32>>> {
-        path.map(|p| {
-            let bytes = fs::read(p).with_context(|| format!("reading {what} {}", p.display()))?;
-            parse_matrix_f32_le(what, &bytes, width, height)
-                .with_context(|| format!("{what} {}", p.display()))
-        })
-        .transpose()
-    };
-    let bad_pixels = match bad_pixels {
-        Some(p) => {
-            let text = fs::read_to_string(p)
-                .with_context(|| format!("reading bad-pixel list {}", p.display()))?;
-            parse_bad_pixels(&text).with_context(|| format!("bad-pixel list {}", p.display()))?
-        }
-        None => Vec::new(),
-    };
-    Ok(Calibration {
-        bias: matrix("bias", bias)?,
-        gain: matrix("gain", gain)?,
-        bad_pixels,
-    })
 }
