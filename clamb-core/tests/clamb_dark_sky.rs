@@ -175,8 +175,10 @@ fn binned_says_whether_the_result_was_measured_on_a_binned_image() {
 #[test]
 fn a_centre_far_outside_the_lit_region_is_not_valid() {
     // Light far from where the given sun direction says the body's lit side must be cannot move
-    // the reported centre off the lit region silently: either the centre is on the lit region or
-    // the result is invalid.
+    // the reported centre off the lit region silently: either the centre is on the lit region (a
+    // pixel above the bright threshold) or the result is invalid. Measured (`cargo test -p
+    // clamb-core --test clamb_dark_sky far_outside -- --nocapture`): all three results valid,
+    // 58 to 127 px off the true centre, each on a lit pixel (134 to 220 DN).
     let (x, y, r) = (510.0, 510.0, 150.0);
     let image = dark_sky_sphere(x, y, r, sun_from(60.0, 30.0));
     let mut clamb = Clamb::new(&ClambConfig::default(), SIZE, SIZE).unwrap();
@@ -185,13 +187,23 @@ fn a_centre_far_outside_the_lit_region_is_not_valid() {
             .process(&image, Some(sun_from(phase, azimuth)), &CancelToken::new())
             .unwrap();
         let off = (report.centre_x - x).hypot(report.centre_y - y);
+        // The lit region itself: the image's pixel under the reported centre, against the
+        // default 20 DN bright-pixel threshold.
+        let (px, py) = (report.centre_x.round(), report.centre_y.round());
+        let inside = (0.0..SIZE as f64).contains(&px) && (0.0..SIZE as f64).contains(&py);
+        let value = if inside {
+            image.pixels()[py as usize * SIZE + px as usize]
+        } else {
+            0
+        };
         println!(
-            "wrong sun ({phase}, {azimuth}): centre {off:.1} px off, flags {:#06x}",
+            "wrong sun ({phase}, {azimuth}): centre {off:.1} px off, on a {value} DN pixel, \
+             flags {:#06x}",
             report.flags
         );
         assert!(
-            off < 1.5 * r || !report.valid(),
-            "centre {off} px off, reported valid"
+            value > 20 || !report.valid(),
+            "centre {off} px off on a {value} DN pixel, reported valid"
         );
     }
 }

@@ -269,6 +269,11 @@ fn sharded_campaign_merges_into_the_single_run() {
     assert_eq!(json.frames, 6);
 }
 
+/// Bound on the centre of brightness's error on each frame of the fly-by below, twice the worst
+/// measured (`cargo test -p ipu-tools --test campaign cob -- --nocapture` prints them): 5.59 px
+/// (frame 0; Didymos is 57 to 120 px in radius there).
+const COB_CENTRE_BOUND_PX: f64 = 11.2;
+
 /// The centre of brightness on a generated fly-by (the scene renderer shares no code with
 /// clamb-core): every frame estimated, the centre near the truth, and the outputs it has none for
 /// (range, coarse radius) "n/a" in the tables, null in metrics.json and empty in the CSV.
@@ -304,13 +309,8 @@ fn cob_campaign_says_n_a_for_what_it_does_not_estimate() {
         assert_eq!((e.range_m, e.coarse_radius_px), (None, None));
         let err =
             (e.centre_px[0] - r.true_centre_px[0]).hypot(e.centre_px[1] - r.true_centre_px[1]);
-        // Didymos is about 50 px in radius on 256 px: an irregular body's corrected centre of
-        // brightness is a few px off, far less than a quarter radius.
-        assert!(
-            err < 0.25 * r.true_radius_px,
-            "frame {}: {err:.2} px",
-            r.index
-        );
+        println!("cob frame {}: centre {err:.2} px off", r.index);
+        assert!(err < COB_CENTRE_BOUND_PX, "frame {}: {err:.2} px", r.index);
     }
     let dir = tempfile::tempdir().unwrap();
     let metrics = write_outputs(dir.path(), "cob", &records, first.as_ref()).unwrap();
@@ -337,4 +337,79 @@ fn cob_campaign_says_n_a_for_what_it_does_not_estimate() {
         back.iter().map(|r| r.estimate).collect::<Vec<_>>(),
         records.iter().map(|r| r.estimate).collect::<Vec<_>>()
     );
+}
+
+/// Bounds on CLAMB's accuracy through `ipu campaign` on the small fly-by below, twice the figures
+/// measured on it (`cargo test -p ipu-tools --test campaign clamb -- --nocapture` prints the
+/// tables): centre x / y mean absolute error 1.13 / 0.90 px, radius 0.44 px, range 0.59 %; 29 of
+/// the 30 results flagged CENTRE_VALID, none of them more than 5 px off (so at most two lost).
+const CLAMB_CENTRE_X_BOUND_PX: f64 = 2.26;
+const CLAMB_CENTRE_Y_BOUND_PX: f64 = 1.8;
+const CLAMB_RADIUS_BOUND_PX: f64 = 0.88;
+const CLAMB_RANGE_BOUND_PERCENT: f64 = 1.18;
+const CLAMB_MIN_VALID: usize = 28;
+
+/// CLAMB told the spin pole (`--algorithm clamb-pole`, what `ipu hil` and the demo run), through
+/// the `ipu campaign` binary on a seeded 30-frame fly-by at a quarter of the AFC's resolution
+/// (256 px, the same 5.5 deg field, so the same geometry at a quarter scale): the metrics it
+/// writes are the truth's distance from CLAMB's results, and they hold the measured accuracy.
+#[test]
+fn clamb_campaign_on_a_small_seeded_flyby_holds_its_measured_accuracy() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = SceneConfig {
+        camera: Camera::square_fov(256, 5.5),
+        trajectory: Trajectory::Flyby(FlybyConfig {
+            frames: 30,
+            initial_offset_px: [-40.0, 30.0],
+            ..FlybyConfig::default()
+        }),
+        seed: 7,
+        ..SceneConfig::default()
+    };
+    let scene_file = dir.path().join("scene.toml");
+    std::fs::write(&scene_file, toml::to_string(&scene).unwrap()).unwrap();
+    let out = dir.path().join("clamb-pole");
+    let run = std::process::Command::new(env!("CARGO_BIN_EXE_ipu"))
+        .args(["campaign", "--config"])
+        .arg(&scene_file)
+        .args(["--algorithm", "clamb-pole", "--out"])
+        .arg(&out)
+        .output()
+        .expect("ipu runs");
+    let stdout = String::from_utf8_lossy(&run.stdout);
+    println!("{stdout}");
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let m: Metrics =
+        serde_json::from_str(&std::fs::read_to_string(out.join("metrics.json")).unwrap()).unwrap();
+    assert_eq!((m.frames, m.failed), (30, 0));
+    // The metrics are the records' errors against the truth the scene generator wrote.
+    let records = from_csv(
+        &std::fs::read_to_string(out.join("frames.csv")).unwrap(),
+        "csv",
+    )
+    .unwrap();
+    let mean_dx = records
+        .iter()
+        .map(|r| (r.estimate.unwrap().centre_px[0] - r.true_centre_px[0]).abs())
+        .sum::<f64>()
+        / records.len() as f64;
+    assert!((mean_dx - m.centre_x.px.mean_abs).abs() < 1e-9);
+    println!(
+        "clamb-pole: centre x / y {:.2} / {:.2} px, radius {:.2} px, range {:.2} %, valid {}",
+        m.centre_x.px.mean_abs,
+        m.centre_y.px.mean_abs,
+        m.radius_px.mean_abs,
+        m.range.relative_mean_percent,
+        m.validity.valid
+    );
+    assert!(m.centre_x.px.mean_abs < CLAMB_CENTRE_X_BOUND_PX);
+    assert!(m.centre_y.px.mean_abs < CLAMB_CENTRE_Y_BOUND_PX);
+    assert!(m.radius_px.mean_abs < CLAMB_RADIUS_BOUND_PX);
+    assert!(m.range.relative_mean_percent < CLAMB_RANGE_BOUND_PERCENT);
+    assert!(m.validity.valid >= CLAMB_MIN_VALID, "{:?}", m.validity);
+    assert_eq!(m.validity.valid_but_wrong, 0, "{:?}", m.validity);
 }

@@ -53,22 +53,24 @@ fn config() -> HilConfig {
 /// Bound on the steady-state pointing error, px, from the measured estimator error. To first
 /// order the loop error is e' = (1 - g) e - g n + w (docs/hil.md): with g = 0.6 its RMS is
 /// 0.65 x the estimator's RMS error n plus 1.09 x the 1 px disturbance w. Measured on these
-/// frames (first run of this test, seed 1, before the GNC told the IPU the spin pole): the IPU's
-/// CLAMB centre was 6.0 px off the truth on average, 17.1 px at worst (31 to 72 px discs, binned by
-/// the IPU), about 7.5 px RMS, so the loop error about 5 px RMS and its 3-sigma 15 px; the steady
-/// state was 5.4 px mean, 13.3 px worst. Told the pole, the estimator error is 1.2 px mean, 1.8 px
-/// worst, and the steady state 2.6 px mean, 11.0 px worst (the disturbance and the first steps'
-/// transient). The bound is 16 px, the mean's bound 8 px; the initial error is 73 px and an
-/// uncorrected fly-by drifts by 29 px a step.
+/// frames told the pole (seed 1; `cargo test -p ipu-tools --test hil -- --nocapture` prints the
+/// summary and every step): the loop converges at step 2, the steady state from there is 2.51 px
+/// mean and 12.15 px worst (step 2 itself, the end of the transient), the second half 2.69 px
+/// worst. The convergence threshold and the worst steady-state bound are 16 px (tighter than twice
+/// the measured worst); the mean's bound and the second half's are twice the measured. Without
+/// the pole (the first run of this test, before the GNC told the IPU the pole) the steady state
+/// was 5.4 px mean: a GNC that stops telling the pole fails the mean's bound. The initial error
+/// is 73 px and an uncorrected fly-by drifts by 29 px a step.
 const STEADY_BOUND_PX: f64 = 16.0;
-const STEADY_MEAN_BOUND_PX: f64 = 8.0;
+const STEADY_MEAN_BOUND_PX: f64 = 5.0;
+const SECOND_HALF_BOUND_PX: f64 = 5.4;
 
 /// Bounds on the IPU's own centre error over the steps that steered, px: twice the figures
-/// measured told the pole (1.2 px mean, 1.8 px worst; `cargo test -p ipu-tools --test hil --
-/// --nocapture` prints them). Without the pole the mean is 6.0 px, so a GNC that stops telling the
-/// IPU the pole fails here although the loop still converges.
-const ESTIMATE_MEAN_BOUND_PX: f64 = 2.4;
-const ESTIMATE_WORST_BOUND_PX: f64 = 3.6;
+/// measured told the pole (1.23 px mean, 1.76 px worst; the command above prints them). Without
+/// the pole the mean was 6.0 px, so a GNC that stops telling the IPU the pole fails here although
+/// the loop still converges.
+const ESTIMATE_MEAN_BOUND_PX: f64 = 2.46;
+const ESTIMATE_WORST_BOUND_PX: f64 = 3.52;
 
 fn check_converged(report: &HilReport) {
     let s = &report.summary;
@@ -98,7 +100,10 @@ fn check_converged(report: &HilReport) {
         .iter()
         .map(|r| r.pointing_error_px())
         .fold(0.0, f64::max);
-    assert!(worst < STEADY_BOUND_PX, "steady-state worst {worst:.2} px");
+    assert!(
+        worst < SECOND_HALF_BOUND_PX,
+        "second half's worst {worst:.2} px"
+    );
     assert!(s.steady_max_px.unwrap() < STEADY_BOUND_PX);
     assert!(s.steady_mean_px.unwrap() < STEADY_MEAN_BOUND_PX);
     // The IPU's centre itself, where it steered the loop.

@@ -1,17 +1,20 @@
 //! `ipu replay` against a live IPU on 127.0.0.1:0: a small generated set (sidecar sun and truth,
 //! no sidecar so the IPU estimates the sun, a blank frame the algorithm refuses, a file that is not
-//! an image), checked against CLAMB run directly with the service's configuration, the truth, the
-//! output files, resumption, the TM archive walked by `pus`, and the CLI's exit status.
+//! an image), checked against the analytic scenes' geometry (centre, radius, range), against CLAMB
+//! run directly with its documented default configuration (not the service's mapping of its
+//! parameters), the output files, resumption, the TM archive walked by `pus`, and the CLI's exit
+//! status.
 
 use std::f64::consts::FRAC_1_SQRT_2;
 use std::net::SocketAddr;
 use std::path::{Path, PathBuf};
 
 use clamb_core::clamb::Clamb;
+use clamb_core::config::{BodyConfig, ClambConfig};
+use clamb_core::geometry::focal_length_px;
 use clamb_core::{CancelToken, GrayImage, Vec3};
 use clap::Parser;
 use ipu_service::ServiceConfig;
-use ipu_service::processing::{initial_parameters, request_settings};
 use ipu_tools::replay::{self, ReplayConfig, ReplayRecord};
 use pus::ids::{FailureCode, MessageType};
 use pus::tm::{TmReport, parse_tm};
@@ -106,23 +109,68 @@ fn write_set(dir: &Path) -> Vec<GrayImage> {
     images
 }
 
-/// CLAMB run directly with the configuration the service runs (its base and initial parameters).
+/// CLAMB run directly with its documented defaults (`ClambConfig::default()`, the ICD's
+/// parameter defaults), which a fresh IPU must run with: written independently of the service's
+/// mapping of its parameters, so a mapping fault shows as a difference.
 fn direct(
     image: &GrayImage,
     sun: Option<[f64; 3]>,
 ) -> Result<clamb_core::ClambReport, clamb_core::ClambError> {
-    let base = quiet_config().clamb;
-    let settings = clamb_core::IpswSettings {
-        clamb: base.clone(),
-        ..Default::default()
-    };
-    let config = request_settings(&settings, &initial_parameters(&base)).clamb;
-    let mut clamb = Clamb::new(&config, image.width(), image.height()).unwrap();
+    let mut clamb = Clamb::new(&ClambConfig::default(), image.width(), image.height()).unwrap();
     clamb.process(
         image,
         sun.map(|s| Vec3::new(s[0], s[1], s[2])),
         &CancelToken::new(),
     )
+}
+
+/// Bounds on the IPU's errors against the analytic geometry, at most twice the worst measured
+/// over the three scenes (`cargo test -p ipu-tools --test replay -- --nocapture` prints each
+/// error): centre 0.46 px (f1), radius 0.44 px and range 0.98 % (f1; the radius and range of the
+/// sun-given frames only, see [`check_truth`]).
+const CENTRE_BOUND_PX: f64 = 0.9;
+const RADIUS_BOUND_PX: f64 = 0.85;
+const RANGE_BOUND: f64 = 0.019;
+
+/// The 220,1 of `scene` against its geometry. The truth of a Lambert sphere drawn with a limb of
+/// `radius` px, taken as Didymos (the default target, `BodyConfig::DIDYMOS`): the limb is the
+/// equatorial outline, so the reported radius (the mean size's) is `radius` x mean / equatorial
+/// diameter, and the range is the equatorial radius over the limb's angular radius at the
+/// default 5.5 deg field of view.
+fn check_truth(scene: &Scene, r: &ReplayRecord) {
+    let didymos = BodyConfig::DIDYMOS;
+    let radius = scene.radius * didymos.mean_diameter_m / didymos.equatorial_diameter_m;
+    let range = didymos.equatorial_diameter_m / 2.0 * focal_length_px(5.5, SIDE) / scene.radius;
+    let dx = f64::from(r.centre_x.unwrap()) - scene.centre[0];
+    let dy = f64::from(r.centre_y.unwrap()) - scene.centre[1];
+    let dr = f64::from(r.radius_px.unwrap()) - radius;
+    let drange = (f64::from(r.range_m.unwrap()) - range) / range;
+    println!(
+        "{}: centre error ({dx:+.3}, {dy:+.3}) px, radius {dr:+.3} px, range {:+.3} %",
+        scene.file,
+        100.0 * drange
+    );
+    assert!(
+        dx.hypot(dy) < CENTRE_BOUND_PX,
+        "{}: centre ({dx}, {dy})",
+        scene.file
+    );
+    let binned = r.validity.unwrap() & pus::tm::Validity::BINNED.bits() != 0;
+    if scene.sun[2] == -1.0 {
+        // f3 is lit from the camera (zero phase, its sun estimated): the lit limb is too dim for
+        // the limb fit, and the 220,1 says it is CLAMB's correlation on the binned scan image
+        // (BINNED). That result's radius is the limb's, not the mean size's (+6.1 px, range
+        // -9.5 % measured by the command above): only its centre is bounded.
+        assert!(
+            binned,
+            "{}: the correlation fallback is flagged",
+            scene.file
+        );
+        return;
+    }
+    assert!(!binned, "{}", scene.file);
+    assert!(dr.abs() < RADIUS_BOUND_PX, "{}: radius {dr}", scene.file);
+    assert!(drange.abs() < RANGE_BOUND, "{}: range {drange}", scene.file);
 }
 
 fn record<'a>(records: &'a [ReplayRecord], dir: &Path, file: &str) -> &'a ReplayRecord {
@@ -205,18 +253,17 @@ async fn replay_matches_direct_clamb_reports_failures_and_resumes() {
         );
         assert_eq!((r.width, r.height), (Some(SIDE), Some(SIDE)));
     }
-    // Against the analytic truth (sun given): within a tenth of the radius (CLAMB's bias lies
-    // along the sun direction, DESIGN.md), and errors.md holds exactly these differences.
+    // Against the analytic truth, every frame (f3's sun estimated by the IPU too).
+    for scene in &SCENES {
+        let r = record(&records, &input, scene.file);
+        check_truth(scene, r);
+    }
+    // errors.md holds exactly the differences from the sidecars' truth.
     let errors = std::fs::read_to_string(out.join(replay::ERRORS_MD)).unwrap();
     for scene in &SCENES[..2] {
         let r = record(&records, &input, scene.file);
         let dx = f64::from(r.centre_x.unwrap()) - scene.centre[0];
         let dy = f64::from(r.centre_y.unwrap()) - scene.centre[1];
-        assert!(
-            dx.hypot(dy) < 0.1 * scene.radius,
-            "{}: error ({dx}, {dy})",
-            scene.file
-        );
         let row = format!("{} | {dx:.3} | {dy:.3} |", r.image);
         assert!(errors.contains(&row), "{row} not in\n{errors}");
         assert_eq!(r.truth_centre_x, Some(scene.centre[0]));
@@ -431,6 +478,7 @@ fn cli_uses_a_truth_file_and_exits_non_zero_when_an_image_fails() {
     assert_eq!(records[0].truth_radius_px, Some(s.radius));
     let d = direct(&image, Some(s.sun.map(|v| f64::from(v as f32)))).unwrap();
     assert_eq!(records[0].centre_x, Some(d.centre_x as f32));
+    check_truth(s, &records[0]);
 
     // Centre of brightness through the same IPU, with the frame's sun vector given as a flag.
     let out_cob = work.path().join("out-cob").display().to_string();
