@@ -58,17 +58,17 @@ fn config() -> HilConfig {
 /// mean and 12.15 px worst (step 2 itself, the end of the transient), the second half 2.69 px
 /// worst. The convergence threshold and the worst steady-state bound are 16 px (tighter than twice
 /// the measured worst); the mean's bound and the second half's are twice the measured. Without
-/// the pole (the first run of this test, before the GNC told the IPU the pole) the steady state
-/// was 5.4 px mean: a GNC that stops telling the pole fails the mean's bound. The initial error
-/// is 73 px and an uncorrected fly-by drifts by 29 px a step.
+/// the pole (the loop's 20,3 left out, same command) the steady state is 6.34 px mean, the second
+/// half 12.81 px worst: a GNC that stops telling the pole fails both bounds. The initial error is
+/// 73 px and an uncorrected fly-by drifts by 29 px a step.
 const STEADY_BOUND_PX: f64 = 16.0;
 const STEADY_MEAN_BOUND_PX: f64 = 5.0;
 const SECOND_HALF_BOUND_PX: f64 = 5.4;
 
 /// Bounds on the IPU's own centre error over the steps that steered, px: twice the figures
 /// measured told the pole (1.23 px mean, 1.76 px worst; the command above prints them). Without
-/// the pole the mean was 6.0 px, so a GNC that stops telling the IPU the pole fails here although
-/// the loop still converges.
+/// the pole they are 5.09 px mean and 13.07 px worst, so a GNC that stops telling the IPU the pole
+/// fails here although the loop still converges.
 const ESTIMATE_MEAN_BOUND_PX: f64 = 2.46;
 const ESTIMATE_WORST_BOUND_PX: f64 = 3.52;
 
