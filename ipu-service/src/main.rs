@@ -105,12 +105,15 @@ fn main() -> anyhow::Result<()> {
         .build()
         .context("starting the async runtime")?;
     runtime.block_on(async {
+        // The handlers are installed before the IPU listens: a signal that comes as soon as a
+        // client sees the links up stops the service in order, never by the default action.
+        let signal = stop_signal();
         let ipu = ipu_service::start_ipsw(&config)
             .await
             .context("starting the IPU (binding the links, reading the calibration files)")?;
         let token = ipu.shutdown_token();
         tokio::spawn(async move {
-            wait_for_signal().await;
+            signal.await;
             tracing::info!("signal received: shutting down");
             token.cancel();
         });
@@ -165,32 +168,43 @@ fn apply_overrides(cli: &Cli, config: &mut ServiceConfig) -> anyhow::Result<()> 
     Ok(())
 }
 
-async fn wait_for_signal() {
-    #[cfg(unix)]
-    {
-        use tokio::signal::unix::{SignalKind, signal};
-        match signal(SignalKind::terminate()) {
-            Ok(mut term) => {
-                tokio::select! {
-                    () = ctrl_c() => {}
-                    _ = term.recv() => {}
+/// SIGINT or SIGTERM: the handlers are installed when this is called (in the runtime), the
+/// returned future ends on the first signal. A handler that cannot be installed is logged; with
+/// neither, the future never ends (the service then runs until it is killed, rather than
+/// stopping at once).
+#[cfg(unix)]
+fn stop_signal() -> impl std::future::Future<Output = ()> {
+    use tokio::signal::unix::{Signal, SignalKind, signal};
+    let install = |kind: SignalKind, name: &'static str| -> Option<Signal> {
+        signal(kind)
+            .inspect_err(|error| tracing::warn!(%error, "no {name} handler"))
+            .ok()
+    };
+    let term = install(SignalKind::terminate(), "SIGTERM");
+    let int = install(SignalKind::interrupt(), "SIGINT");
+    async move {
+        async fn next(signal: Option<Signal>) {
+            match signal {
+                Some(mut s) => {
+                    s.recv().await;
                 }
-            }
-            Err(error) => {
-                tracing::warn!(%error, "no SIGTERM handler: stop the service with SIGINT");
-                ctrl_c().await;
+                None => std::future::pending().await,
             }
         }
+        tokio::select! {
+            () = next(term) => {}
+            () = next(int) => {}
+        }
     }
-    #[cfg(not(unix))]
-    ctrl_c().await;
 }
 
-/// Returns on SIGINT; never, if its handler cannot be installed (the service then runs until
-/// it is killed, rather than stopping at once).
-async fn ctrl_c() {
-    if let Err(error) = tokio::signal::ctrl_c().await {
-        tracing::warn!(%error, "no SIGINT handler");
-        std::future::pending::<()>().await;
+/// SIGINT (Ctrl-C); never, if its handler cannot be installed.
+#[cfg(not(unix))]
+fn stop_signal() -> impl std::future::Future<Output = ()> {
+    async {
+        if let Err(error) = tokio::signal::ctrl_c().await {
+            tracing::warn!(%error, "no SIGINT handler");
+            std::future::pending::<()>().await;
+        }
     }
 }
