@@ -33,6 +33,8 @@ enum Command {
     Replay(cli::replay::Args),
     /// Mock GNC-ASW closed loop: render, measure through the IPU, steer the camera.
     Hil(cli::hil::Args),
+    /// Write the mission database for Yamcs (XTCE 1.2), generated from the ICD in code.
+    Xtce(cli::xtce::Args),
     /// Print the shell completion script for `ipu` (`ipu completions bash > /etc/bash_completion.d/ipu`).
     Completions {
         /// The shell.
@@ -70,6 +72,7 @@ fn main() -> ExitCode {
         Command::Campaign(args) => ("campaign", cli::campaign::run(args)),
         Command::Replay(args) => ("replay", cli::replay::run(args)),
         Command::Hil(args) => ("hil", cli::hil::run(args)),
+        Command::Xtce(args) => ("xtce", cli::xtce::run(&args)),
         Command::Completions { shell } => ("completions", completions(shell)),
         Command::Man { out } => ("man", man_pages(&out)),
     };

@@ -7,3 +7,4 @@ pub mod hil;
 pub mod process;
 pub mod replay;
 pub mod scene;
+pub mod xtce;

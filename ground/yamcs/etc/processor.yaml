@@ -1,0 +1,33 @@
+# Processors of the IPU instance: realtime (TM from the link, commands out), and those Yamcs uses
+# for archive replays and for building the parameter archive.
+realtime:
+  services:
+    - class: org.yamcs.StreamTmPacketProvider
+    - class: org.yamcs.StreamTcCommandReleaser
+    - class: org.yamcs.tctm.StreamParameterProvider
+    - class: org.yamcs.algorithms.AlgorithmManager
+    - class: org.yamcs.parameter.LocalParameterManager
+  config:
+    subscribeAll: true
+    generateEvents: true
+    tmProcessor:
+      ignoreOutOfContainerEntries: false
+    alarm:
+      parameterCheck: true
+
+Archive:
+  services:
+    - class: org.yamcs.tctm.ReplayService
+    - class: org.yamcs.algorithms.AlgorithmManager
+
+ParameterArchive:
+  services:
+    - class: org.yamcs.tctm.ReplayService
+    - class: org.yamcs.algorithms.AlgorithmManager
+
+ArchiveRetrieval:
+  config:
+    subscribeContainerArchivePartitions: false
+  services:
+    - class: org.yamcs.tctm.ReplayService
+    - class: org.yamcs.algorithms.AlgorithmManager
