@@ -240,6 +240,42 @@
           </SizeInBits>
         </BinaryDataEncoding>
       </BinaryArgumentType>
+      <IntegerArgumentType name="report_uplink_transfer_status_transaction_id_type" signed="false" sizeInBits="16">
+        <UnitSet/>
+        <IntegerDataEncoding sizeInBits="16" encoding="unsigned"/>
+      </IntegerArgumentType>
+      <IntegerArgumentType name="by_time_range_retrieval_start_coarse_type" signed="false" sizeInBits="32">
+        <UnitSet>
+          <Unit>s</Unit>
+        </UnitSet>
+        <IntegerDataEncoding sizeInBits="32" encoding="unsigned"/>
+      </IntegerArgumentType>
+      <IntegerArgumentType name="by_time_range_retrieval_start_fine_type" signed="false" sizeInBits="16">
+        <UnitSet>
+          <Unit>2^-16 s</Unit>
+        </UnitSet>
+        <IntegerDataEncoding sizeInBits="16" encoding="unsigned"/>
+      </IntegerArgumentType>
+      <IntegerArgumentType name="by_time_range_retrieval_end_coarse_type" signed="false" sizeInBits="32">
+        <UnitSet>
+          <Unit>s</Unit>
+        </UnitSet>
+        <IntegerDataEncoding sizeInBits="32" encoding="unsigned"/>
+      </IntegerArgumentType>
+      <IntegerArgumentType name="by_time_range_retrieval_end_fine_type" signed="false" sizeInBits="16">
+        <UnitSet>
+          <Unit>2^-16 s</Unit>
+        </UnitSet>
+        <IntegerDataEncoding sizeInBits="16" encoding="unsigned"/>
+      </IntegerArgumentType>
+      <IntegerArgumentType name="sequence_count_range_retrieval_first_sequence_count_type" signed="false" sizeInBits="16">
+        <UnitSet/>
+        <IntegerDataEncoding sizeInBits="16" encoding="unsigned"/>
+      </IntegerArgumentType>
+      <IntegerArgumentType name="sequence_count_range_retrieval_last_sequence_count_type" signed="false" sizeInBits="16">
+        <UnitSet/>
+        <IntegerDataEncoding sizeInBits="16" encoding="unsigned"/>
+      </IntegerArgumentType>
       <EnumeratedArgumentType name="report_parameter_values_parameter_id_type">
         <UnitSet/>
         <IntegerDataEncoding sizeInBits="16" encoding="unsigned"/>
@@ -456,6 +492,7 @@
         <CommandContainer name="enable_periodic_housekeeping">
           <EntryList>
             <FixedValueEntry name="structure_count" binaryValue="0001" sizeInBits="16"/>
+            <FixedValueEntry name="structure_id" binaryValue="0001" sizeInBits="16"/>
           </EntryList>
           <BaseContainer containerRef="pus_tc"/>
         </CommandContainer>
@@ -502,6 +539,7 @@
         <CommandContainer name="disable_periodic_housekeeping">
           <EntryList>
             <FixedValueEntry name="structure_count" binaryValue="0001" sizeInBits="16"/>
+            <FixedValueEntry name="structure_id" binaryValue="0001" sizeInBits="16"/>
           </EntryList>
           <BaseContainer containerRef="pus_tc"/>
         </CommandContainer>
@@ -548,6 +586,7 @@
         <CommandContainer name="one_shot_housekeeping">
           <EntryList>
             <FixedValueEntry name="structure_count" binaryValue="0001" sizeInBits="16"/>
+            <FixedValueEntry name="structure_id" binaryValue="0001" sizeInBits="16"/>
           </EntryList>
           <BaseContainer containerRef="pus_tc"/>
         </CommandContainer>
@@ -880,6 +919,163 @@
             <ArgumentRefEntry argumentRef="transaction_id"/>
             <ArgumentRefEntry argumentRef="part_sequence_number"/>
             <ArgumentRefEntry argumentRef="part"/>
+          </EntryList>
+          <BaseContainer containerRef="pus_tc"/>
+        </CommandContainer>
+        <VerifierSet>
+          <AcceptedVerifier name="Accepted">
+            <CustomAlgorithm name="pus1_stage_1">
+              <AlgorithmText language="java">org.yamcs.pus.Pus1Verifier({stage: 1, template: &quot;failure code {failure_code}&quot;})</AlgorithmText>
+              <InputSet>
+                <InputParameterInstanceRef parameterRef="/yamcs/cmd/arg/apid" inputName="sentApid"/>
+                <InputParameterInstanceRef parameterRef="/yamcs/cmdHist/ccsds-seqcount" inputName="sentSeq"/>
+                <InputParameterInstanceRef parameterRef="/IPU/request_apid" inputName="rcvdApid"/>
+                <InputParameterInstanceRef parameterRef="/IPU/request_sequence_count" inputName="rcvdSeq"/>
+                <InputParameterInstanceRef parameterRef="/IPU/pus_subtype" inputName="subtype"/>
+                <InputParameterInstanceRef parameterRef="/IPU/pus_service" inputName="reportType"/>
+                <InputParameterInstanceRef parameterRef="/IPU/acceptance_failure/failure_code" inputName="failure_code"/>
+              </InputSet>
+            </CustomAlgorithm>
+            <CheckWindow timeToStopChecking="PT10S" timeWindowIsRelativeTo="commandRelease"/>
+          </AcceptedVerifier>
+          <CompleteVerifier name="Complete">
+            <CustomAlgorithm name="pus1_stage_7">
+              <AlgorithmText language="java">org.yamcs.pus.Pus1Verifier({stage: 7, template: &quot;failure code {failure_code}&quot;})</AlgorithmText>
+              <InputSet>
+                <InputParameterInstanceRef parameterRef="/yamcs/cmd/arg/apid" inputName="sentApid"/>
+                <InputParameterInstanceRef parameterRef="/yamcs/cmdHist/ccsds-seqcount" inputName="sentSeq"/>
+                <InputParameterInstanceRef parameterRef="/IPU/request_apid" inputName="rcvdApid"/>
+                <InputParameterInstanceRef parameterRef="/IPU/request_sequence_count" inputName="rcvdSeq"/>
+                <InputParameterInstanceRef parameterRef="/IPU/pus_subtype" inputName="subtype"/>
+                <InputParameterInstanceRef parameterRef="/IPU/pus_service" inputName="reportType"/>
+                <InputParameterInstanceRef parameterRef="/IPU/completion_failure/failure_code" inputName="failure_code"/>
+              </InputSet>
+            </CustomAlgorithm>
+            <CheckWindow timeToStopChecking="PT120S" timeWindowIsRelativeTo="commandRelease"/>
+          </CompleteVerifier>
+        </VerifierSet>
+      </MetaCommand>
+      <MetaCommand name="report_uplink_transfer_status" shortDescription="TC 13,128 report uplink transfer status">
+        <BaseMetaCommand metaCommandRef="pus_tc">
+          <ArgumentAssignmentList>
+            <ArgumentAssignment argumentName="service" argumentValue="13"/>
+            <ArgumentAssignment argumentName="subtype" argumentValue="128"/>
+          </ArgumentAssignmentList>
+        </BaseMetaCommand>
+        <ArgumentList>
+          <Argument name="transaction_id" argumentTypeRef="report_uplink_transfer_status_transaction_id_type"/>
+        </ArgumentList>
+        <CommandContainer name="report_uplink_transfer_status">
+          <EntryList>
+            <ArgumentRefEntry argumentRef="transaction_id"/>
+          </EntryList>
+          <BaseContainer containerRef="pus_tc"/>
+        </CommandContainer>
+        <VerifierSet>
+          <AcceptedVerifier name="Accepted">
+            <CustomAlgorithm name="pus1_stage_1">
+              <AlgorithmText language="java">org.yamcs.pus.Pus1Verifier({stage: 1, template: &quot;failure code {failure_code}&quot;})</AlgorithmText>
+              <InputSet>
+                <InputParameterInstanceRef parameterRef="/yamcs/cmd/arg/apid" inputName="sentApid"/>
+                <InputParameterInstanceRef parameterRef="/yamcs/cmdHist/ccsds-seqcount" inputName="sentSeq"/>
+                <InputParameterInstanceRef parameterRef="/IPU/request_apid" inputName="rcvdApid"/>
+                <InputParameterInstanceRef parameterRef="/IPU/request_sequence_count" inputName="rcvdSeq"/>
+                <InputParameterInstanceRef parameterRef="/IPU/pus_subtype" inputName="subtype"/>
+                <InputParameterInstanceRef parameterRef="/IPU/pus_service" inputName="reportType"/>
+                <InputParameterInstanceRef parameterRef="/IPU/acceptance_failure/failure_code" inputName="failure_code"/>
+              </InputSet>
+            </CustomAlgorithm>
+            <CheckWindow timeToStopChecking="PT10S" timeWindowIsRelativeTo="commandRelease"/>
+          </AcceptedVerifier>
+          <CompleteVerifier name="Complete">
+            <CustomAlgorithm name="pus1_stage_7">
+              <AlgorithmText language="java">org.yamcs.pus.Pus1Verifier({stage: 7, template: &quot;failure code {failure_code}&quot;})</AlgorithmText>
+              <InputSet>
+                <InputParameterInstanceRef parameterRef="/yamcs/cmd/arg/apid" inputName="sentApid"/>
+                <InputParameterInstanceRef parameterRef="/yamcs/cmdHist/ccsds-seqcount" inputName="sentSeq"/>
+                <InputParameterInstanceRef parameterRef="/IPU/request_apid" inputName="rcvdApid"/>
+                <InputParameterInstanceRef parameterRef="/IPU/request_sequence_count" inputName="rcvdSeq"/>
+                <InputParameterInstanceRef parameterRef="/IPU/pus_subtype" inputName="subtype"/>
+                <InputParameterInstanceRef parameterRef="/IPU/pus_service" inputName="reportType"/>
+                <InputParameterInstanceRef parameterRef="/IPU/completion_failure/failure_code" inputName="failure_code"/>
+              </InputSet>
+            </CustomAlgorithm>
+            <CheckWindow timeToStopChecking="PT120S" timeWindowIsRelativeTo="commandRelease"/>
+          </CompleteVerifier>
+        </VerifierSet>
+      </MetaCommand>
+      <MetaCommand name="by_time_range_retrieval" shortDescription="TC 15,9 by-time-range retrieval">
+        <BaseMetaCommand metaCommandRef="pus_tc">
+          <ArgumentAssignmentList>
+            <ArgumentAssignment argumentName="service" argumentValue="15"/>
+            <ArgumentAssignment argumentName="subtype" argumentValue="9"/>
+          </ArgumentAssignmentList>
+        </BaseMetaCommand>
+        <ArgumentList>
+          <Argument name="start_coarse" argumentTypeRef="by_time_range_retrieval_start_coarse_type"/>
+          <Argument name="start_fine" argumentTypeRef="by_time_range_retrieval_start_fine_type"/>
+          <Argument name="end_coarse" argumentTypeRef="by_time_range_retrieval_end_coarse_type"/>
+          <Argument name="end_fine" argumentTypeRef="by_time_range_retrieval_end_fine_type"/>
+        </ArgumentList>
+        <CommandContainer name="by_time_range_retrieval">
+          <EntryList>
+            <FixedValueEntry name="store_id" binaryValue="0001" sizeInBits="16"/>
+            <ArgumentRefEntry argumentRef="start_coarse"/>
+            <ArgumentRefEntry argumentRef="start_fine"/>
+            <ArgumentRefEntry argumentRef="end_coarse"/>
+            <ArgumentRefEntry argumentRef="end_fine"/>
+          </EntryList>
+          <BaseContainer containerRef="pus_tc"/>
+        </CommandContainer>
+        <VerifierSet>
+          <AcceptedVerifier name="Accepted">
+            <CustomAlgorithm name="pus1_stage_1">
+              <AlgorithmText language="java">org.yamcs.pus.Pus1Verifier({stage: 1, template: &quot;failure code {failure_code}&quot;})</AlgorithmText>
+              <InputSet>
+                <InputParameterInstanceRef parameterRef="/yamcs/cmd/arg/apid" inputName="sentApid"/>
+                <InputParameterInstanceRef parameterRef="/yamcs/cmdHist/ccsds-seqcount" inputName="sentSeq"/>
+                <InputParameterInstanceRef parameterRef="/IPU/request_apid" inputName="rcvdApid"/>
+                <InputParameterInstanceRef parameterRef="/IPU/request_sequence_count" inputName="rcvdSeq"/>
+                <InputParameterInstanceRef parameterRef="/IPU/pus_subtype" inputName="subtype"/>
+                <InputParameterInstanceRef parameterRef="/IPU/pus_service" inputName="reportType"/>
+                <InputParameterInstanceRef parameterRef="/IPU/acceptance_failure/failure_code" inputName="failure_code"/>
+              </InputSet>
+            </CustomAlgorithm>
+            <CheckWindow timeToStopChecking="PT10S" timeWindowIsRelativeTo="commandRelease"/>
+          </AcceptedVerifier>
+          <CompleteVerifier name="Complete">
+            <CustomAlgorithm name="pus1_stage_7">
+              <AlgorithmText language="java">org.yamcs.pus.Pus1Verifier({stage: 7, template: &quot;failure code {failure_code}&quot;})</AlgorithmText>
+              <InputSet>
+                <InputParameterInstanceRef parameterRef="/yamcs/cmd/arg/apid" inputName="sentApid"/>
+                <InputParameterInstanceRef parameterRef="/yamcs/cmdHist/ccsds-seqcount" inputName="sentSeq"/>
+                <InputParameterInstanceRef parameterRef="/IPU/request_apid" inputName="rcvdApid"/>
+                <InputParameterInstanceRef parameterRef="/IPU/request_sequence_count" inputName="rcvdSeq"/>
+                <InputParameterInstanceRef parameterRef="/IPU/pus_subtype" inputName="subtype"/>
+                <InputParameterInstanceRef parameterRef="/IPU/pus_service" inputName="reportType"/>
+                <InputParameterInstanceRef parameterRef="/IPU/completion_failure/failure_code" inputName="failure_code"/>
+              </InputSet>
+            </CustomAlgorithm>
+            <CheckWindow timeToStopChecking="PT120S" timeWindowIsRelativeTo="commandRelease"/>
+          </CompleteVerifier>
+        </VerifierSet>
+      </MetaCommand>
+      <MetaCommand name="sequence_count_range_retrieval" shortDescription="TC 15,128 sequence-count range retrieval">
+        <BaseMetaCommand metaCommandRef="pus_tc">
+          <ArgumentAssignmentList>
+            <ArgumentAssignment argumentName="service" argumentValue="15"/>
+            <ArgumentAssignment argumentName="subtype" argumentValue="128"/>
+          </ArgumentAssignmentList>
+        </BaseMetaCommand>
+        <ArgumentList>
+          <Argument name="first_sequence_count" argumentTypeRef="sequence_count_range_retrieval_first_sequence_count_type"/>
+          <Argument name="last_sequence_count" argumentTypeRef="sequence_count_range_retrieval_last_sequence_count_type"/>
+        </ArgumentList>
+        <CommandContainer name="sequence_count_range_retrieval">
+          <EntryList>
+            <FixedValueEntry name="store_id" binaryValue="0001" sizeInBits="16"/>
+            <ArgumentRefEntry argumentRef="first_sequence_count"/>
+            <ArgumentRefEntry argumentRef="last_sequence_count"/>
           </EntryList>
           <BaseContainer containerRef="pus_tc"/>
         </CommandContainer>
@@ -2131,6 +2327,10 @@
             <Enumeration value="258" label="invalid image record"/>
             <Enumeration value="259" label="unknown parameter"/>
             <Enumeration value="260" label="parameter out of range"/>
+            <Enumeration value="261" label="source not allowed"/>
+            <Enumeration value="262" label="shutting down"/>
+            <Enumeration value="263" label="report too large"/>
+            <Enumeration value="264" label="image too large"/>
           </EnumerationList>
         </EnumeratedParameterType>
       </ParameterTypeSet>
@@ -2663,6 +2863,133 @@
         </ContainerSet>
       </TelemetryMetaData>
     </SpaceSystem>
+    <SpaceSystem name="source_not_allowed">
+      <TelemetryMetaData>
+        <ParameterTypeSet>
+          <IntegerParameterType name="source_id_type" signed="false" sizeInBits="16">
+            <UnitSet/>
+            <IntegerDataEncoding sizeInBits="16" encoding="unsigned"/>
+          </IntegerParameterType>
+        </ParameterTypeSet>
+        <ParameterSet>
+          <Parameter name="source_id" parameterTypeRef="source_id_type"/>
+        </ParameterSet>
+        <ContainerSet>
+          <SequenceContainer name="source_not_allowed">
+            <EntryList>
+              <ParameterRefEntry parameterRef="source_id"/>
+            </EntryList>
+            <BaseContainer containerRef="/IPU/acceptance_failure/acceptance_failure">
+              <RestrictionCriteria>
+                <ComparisonList>
+                  <Comparison parameterRef="/IPU/acceptance_failure/failure_code" value="261" comparisonOperator="==" useCalibratedValue="false"/>
+                </ComparisonList>
+              </RestrictionCriteria>
+            </BaseContainer>
+          </SequenceContainer>
+        </ContainerSet>
+      </TelemetryMetaData>
+    </SpaceSystem>
+    <SpaceSystem name="shutting_down">
+      <TelemetryMetaData>
+        <ContainerSet>
+          <SequenceContainer name="shutting_down">
+            <EntryList/>
+            <BaseContainer containerRef="/IPU/acceptance_failure/acceptance_failure">
+              <RestrictionCriteria>
+                <ComparisonList>
+                  <Comparison parameterRef="/IPU/acceptance_failure/failure_code" value="262" comparisonOperator="==" useCalibratedValue="false"/>
+                </ComparisonList>
+              </RestrictionCriteria>
+            </BaseContainer>
+          </SequenceContainer>
+        </ContainerSet>
+      </TelemetryMetaData>
+    </SpaceSystem>
+    <SpaceSystem name="report_too_large">
+      <TelemetryMetaData>
+        <ParameterTypeSet>
+          <IntegerParameterType name="service_type" signed="false" sizeInBits="8">
+            <UnitSet/>
+            <IntegerDataEncoding sizeInBits="8" encoding="unsigned"/>
+          </IntegerParameterType>
+          <IntegerParameterType name="subtype_type" signed="false" sizeInBits="8">
+            <UnitSet/>
+            <IntegerDataEncoding sizeInBits="8" encoding="unsigned"/>
+          </IntegerParameterType>
+          <IntegerParameterType name="packet_length_type" signed="false" sizeInBits="32">
+            <UnitSet>
+              <Unit>octets</Unit>
+            </UnitSet>
+            <IntegerDataEncoding sizeInBits="32" encoding="unsigned"/>
+          </IntegerParameterType>
+        </ParameterTypeSet>
+        <ParameterSet>
+          <Parameter name="service" parameterTypeRef="service_type"/>
+          <Parameter name="subtype" parameterTypeRef="subtype_type"/>
+          <Parameter name="packet_length" parameterTypeRef="packet_length_type"/>
+        </ParameterSet>
+        <ContainerSet>
+          <SequenceContainer name="report_too_large">
+            <EntryList>
+              <ParameterRefEntry parameterRef="service"/>
+              <ParameterRefEntry parameterRef="subtype"/>
+              <ParameterRefEntry parameterRef="packet_length"/>
+            </EntryList>
+            <BaseContainer containerRef="/IPU/acceptance_failure/acceptance_failure">
+              <RestrictionCriteria>
+                <ComparisonList>
+                  <Comparison parameterRef="/IPU/acceptance_failure/failure_code" value="263" comparisonOperator="==" useCalibratedValue="false"/>
+                </ComparisonList>
+              </RestrictionCriteria>
+            </BaseContainer>
+          </SequenceContainer>
+        </ContainerSet>
+      </TelemetryMetaData>
+    </SpaceSystem>
+    <SpaceSystem name="image_too_large">
+      <TelemetryMetaData>
+        <ParameterTypeSet>
+          <IntegerParameterType name="image_id_type" signed="false" sizeInBits="16">
+            <UnitSet/>
+            <IntegerDataEncoding sizeInBits="16" encoding="unsigned"/>
+          </IntegerParameterType>
+          <IntegerParameterType name="width_type" signed="false" sizeInBits="16">
+            <UnitSet>
+              <Unit>px</Unit>
+            </UnitSet>
+            <IntegerDataEncoding sizeInBits="16" encoding="unsigned"/>
+          </IntegerParameterType>
+          <IntegerParameterType name="height_type" signed="false" sizeInBits="16">
+            <UnitSet>
+              <Unit>px</Unit>
+            </UnitSet>
+            <IntegerDataEncoding sizeInBits="16" encoding="unsigned"/>
+          </IntegerParameterType>
+        </ParameterTypeSet>
+        <ParameterSet>
+          <Parameter name="image_id" parameterTypeRef="image_id_type"/>
+          <Parameter name="width" parameterTypeRef="width_type"/>
+          <Parameter name="height" parameterTypeRef="height_type"/>
+        </ParameterSet>
+        <ContainerSet>
+          <SequenceContainer name="image_too_large">
+            <EntryList>
+              <ParameterRefEntry parameterRef="image_id"/>
+              <ParameterRefEntry parameterRef="width"/>
+              <ParameterRefEntry parameterRef="height"/>
+            </EntryList>
+            <BaseContainer containerRef="/IPU/acceptance_failure/acceptance_failure">
+              <RestrictionCriteria>
+                <ComparisonList>
+                  <Comparison parameterRef="/IPU/acceptance_failure/failure_code" value="264" comparisonOperator="==" useCalibratedValue="false"/>
+                </ComparisonList>
+              </RestrictionCriteria>
+            </BaseContainer>
+          </SequenceContainer>
+        </ContainerSet>
+      </TelemetryMetaData>
+    </SpaceSystem>
   </SpaceSystem>
   <SpaceSystem name="start_success" shortDescription="TM 1,3 start success">
     <TelemetryMetaData>
@@ -2716,6 +3043,10 @@
             <Enumeration value="258" label="invalid image record"/>
             <Enumeration value="259" label="unknown parameter"/>
             <Enumeration value="260" label="parameter out of range"/>
+            <Enumeration value="261" label="source not allowed"/>
+            <Enumeration value="262" label="shutting down"/>
+            <Enumeration value="263" label="report too large"/>
+            <Enumeration value="264" label="image too large"/>
           </EnumerationList>
         </EnumeratedParameterType>
       </ParameterTypeSet>
@@ -3248,6 +3579,133 @@
         </ContainerSet>
       </TelemetryMetaData>
     </SpaceSystem>
+    <SpaceSystem name="source_not_allowed">
+      <TelemetryMetaData>
+        <ParameterTypeSet>
+          <IntegerParameterType name="source_id_type" signed="false" sizeInBits="16">
+            <UnitSet/>
+            <IntegerDataEncoding sizeInBits="16" encoding="unsigned"/>
+          </IntegerParameterType>
+        </ParameterTypeSet>
+        <ParameterSet>
+          <Parameter name="source_id" parameterTypeRef="source_id_type"/>
+        </ParameterSet>
+        <ContainerSet>
+          <SequenceContainer name="source_not_allowed">
+            <EntryList>
+              <ParameterRefEntry parameterRef="source_id"/>
+            </EntryList>
+            <BaseContainer containerRef="/IPU/start_failure/start_failure">
+              <RestrictionCriteria>
+                <ComparisonList>
+                  <Comparison parameterRef="/IPU/start_failure/failure_code" value="261" comparisonOperator="==" useCalibratedValue="false"/>
+                </ComparisonList>
+              </RestrictionCriteria>
+            </BaseContainer>
+          </SequenceContainer>
+        </ContainerSet>
+      </TelemetryMetaData>
+    </SpaceSystem>
+    <SpaceSystem name="shutting_down">
+      <TelemetryMetaData>
+        <ContainerSet>
+          <SequenceContainer name="shutting_down">
+            <EntryList/>
+            <BaseContainer containerRef="/IPU/start_failure/start_failure">
+              <RestrictionCriteria>
+                <ComparisonList>
+                  <Comparison parameterRef="/IPU/start_failure/failure_code" value="262" comparisonOperator="==" useCalibratedValue="false"/>
+                </ComparisonList>
+              </RestrictionCriteria>
+            </BaseContainer>
+          </SequenceContainer>
+        </ContainerSet>
+      </TelemetryMetaData>
+    </SpaceSystem>
+    <SpaceSystem name="report_too_large">
+      <TelemetryMetaData>
+        <ParameterTypeSet>
+          <IntegerParameterType name="service_type" signed="false" sizeInBits="8">
+            <UnitSet/>
+            <IntegerDataEncoding sizeInBits="8" encoding="unsigned"/>
+          </IntegerParameterType>
+          <IntegerParameterType name="subtype_type" signed="false" sizeInBits="8">
+            <UnitSet/>
+            <IntegerDataEncoding sizeInBits="8" encoding="unsigned"/>
+          </IntegerParameterType>
+          <IntegerParameterType name="packet_length_type" signed="false" sizeInBits="32">
+            <UnitSet>
+              <Unit>octets</Unit>
+            </UnitSet>
+            <IntegerDataEncoding sizeInBits="32" encoding="unsigned"/>
+          </IntegerParameterType>
+        </ParameterTypeSet>
+        <ParameterSet>
+          <Parameter name="service" parameterTypeRef="service_type"/>
+          <Parameter name="subtype" parameterTypeRef="subtype_type"/>
+          <Parameter name="packet_length" parameterTypeRef="packet_length_type"/>
+        </ParameterSet>
+        <ContainerSet>
+          <SequenceContainer name="report_too_large">
+            <EntryList>
+              <ParameterRefEntry parameterRef="service"/>
+              <ParameterRefEntry parameterRef="subtype"/>
+              <ParameterRefEntry parameterRef="packet_length"/>
+            </EntryList>
+            <BaseContainer containerRef="/IPU/start_failure/start_failure">
+              <RestrictionCriteria>
+                <ComparisonList>
+                  <Comparison parameterRef="/IPU/start_failure/failure_code" value="263" comparisonOperator="==" useCalibratedValue="false"/>
+                </ComparisonList>
+              </RestrictionCriteria>
+            </BaseContainer>
+          </SequenceContainer>
+        </ContainerSet>
+      </TelemetryMetaData>
+    </SpaceSystem>
+    <SpaceSystem name="image_too_large">
+      <TelemetryMetaData>
+        <ParameterTypeSet>
+          <IntegerParameterType name="image_id_type" signed="false" sizeInBits="16">
+            <UnitSet/>
+            <IntegerDataEncoding sizeInBits="16" encoding="unsigned"/>
+          </IntegerParameterType>
+          <IntegerParameterType name="width_type" signed="false" sizeInBits="16">
+            <UnitSet>
+              <Unit>px</Unit>
+            </UnitSet>
+            <IntegerDataEncoding sizeInBits="16" encoding="unsigned"/>
+          </IntegerParameterType>
+          <IntegerParameterType name="height_type" signed="false" sizeInBits="16">
+            <UnitSet>
+              <Unit>px</Unit>
+            </UnitSet>
+            <IntegerDataEncoding sizeInBits="16" encoding="unsigned"/>
+          </IntegerParameterType>
+        </ParameterTypeSet>
+        <ParameterSet>
+          <Parameter name="image_id" parameterTypeRef="image_id_type"/>
+          <Parameter name="width" parameterTypeRef="width_type"/>
+          <Parameter name="height" parameterTypeRef="height_type"/>
+        </ParameterSet>
+        <ContainerSet>
+          <SequenceContainer name="image_too_large">
+            <EntryList>
+              <ParameterRefEntry parameterRef="image_id"/>
+              <ParameterRefEntry parameterRef="width"/>
+              <ParameterRefEntry parameterRef="height"/>
+            </EntryList>
+            <BaseContainer containerRef="/IPU/start_failure/start_failure">
+              <RestrictionCriteria>
+                <ComparisonList>
+                  <Comparison parameterRef="/IPU/start_failure/failure_code" value="264" comparisonOperator="==" useCalibratedValue="false"/>
+                </ComparisonList>
+              </RestrictionCriteria>
+            </BaseContainer>
+          </SequenceContainer>
+        </ContainerSet>
+      </TelemetryMetaData>
+    </SpaceSystem>
   </SpaceSystem>
   <SpaceSystem name="completion_success" shortDescription="TM 1,7 completion success">
     <TelemetryMetaData>
@@ -3301,6 +3759,10 @@
             <Enumeration value="258" label="invalid image record"/>
             <Enumeration value="259" label="unknown parameter"/>
             <Enumeration value="260" label="parameter out of range"/>
+            <Enumeration value="261" label="source not allowed"/>
+            <Enumeration value="262" label="shutting down"/>
+            <Enumeration value="263" label="report too large"/>
+            <Enumeration value="264" label="image too large"/>
           </EnumerationList>
         </EnumeratedParameterType>
       </ParameterTypeSet>
@@ -3833,6 +4295,133 @@
         </ContainerSet>
       </TelemetryMetaData>
     </SpaceSystem>
+    <SpaceSystem name="source_not_allowed">
+      <TelemetryMetaData>
+        <ParameterTypeSet>
+          <IntegerParameterType name="source_id_type" signed="false" sizeInBits="16">
+            <UnitSet/>
+            <IntegerDataEncoding sizeInBits="16" encoding="unsigned"/>
+          </IntegerParameterType>
+        </ParameterTypeSet>
+        <ParameterSet>
+          <Parameter name="source_id" parameterTypeRef="source_id_type"/>
+        </ParameterSet>
+        <ContainerSet>
+          <SequenceContainer name="source_not_allowed">
+            <EntryList>
+              <ParameterRefEntry parameterRef="source_id"/>
+            </EntryList>
+            <BaseContainer containerRef="/IPU/completion_failure/completion_failure">
+              <RestrictionCriteria>
+                <ComparisonList>
+                  <Comparison parameterRef="/IPU/completion_failure/failure_code" value="261" comparisonOperator="==" useCalibratedValue="false"/>
+                </ComparisonList>
+              </RestrictionCriteria>
+            </BaseContainer>
+          </SequenceContainer>
+        </ContainerSet>
+      </TelemetryMetaData>
+    </SpaceSystem>
+    <SpaceSystem name="shutting_down">
+      <TelemetryMetaData>
+        <ContainerSet>
+          <SequenceContainer name="shutting_down">
+            <EntryList/>
+            <BaseContainer containerRef="/IPU/completion_failure/completion_failure">
+              <RestrictionCriteria>
+                <ComparisonList>
+                  <Comparison parameterRef="/IPU/completion_failure/failure_code" value="262" comparisonOperator="==" useCalibratedValue="false"/>
+                </ComparisonList>
+              </RestrictionCriteria>
+            </BaseContainer>
+          </SequenceContainer>
+        </ContainerSet>
+      </TelemetryMetaData>
+    </SpaceSystem>
+    <SpaceSystem name="report_too_large">
+      <TelemetryMetaData>
+        <ParameterTypeSet>
+          <IntegerParameterType name="service_type" signed="false" sizeInBits="8">
+            <UnitSet/>
+            <IntegerDataEncoding sizeInBits="8" encoding="unsigned"/>
+          </IntegerParameterType>
+          <IntegerParameterType name="subtype_type" signed="false" sizeInBits="8">
+            <UnitSet/>
+            <IntegerDataEncoding sizeInBits="8" encoding="unsigned"/>
+          </IntegerParameterType>
+          <IntegerParameterType name="packet_length_type" signed="false" sizeInBits="32">
+            <UnitSet>
+              <Unit>octets</Unit>
+            </UnitSet>
+            <IntegerDataEncoding sizeInBits="32" encoding="unsigned"/>
+          </IntegerParameterType>
+        </ParameterTypeSet>
+        <ParameterSet>
+          <Parameter name="service" parameterTypeRef="service_type"/>
+          <Parameter name="subtype" parameterTypeRef="subtype_type"/>
+          <Parameter name="packet_length" parameterTypeRef="packet_length_type"/>
+        </ParameterSet>
+        <ContainerSet>
+          <SequenceContainer name="report_too_large">
+            <EntryList>
+              <ParameterRefEntry parameterRef="service"/>
+              <ParameterRefEntry parameterRef="subtype"/>
+              <ParameterRefEntry parameterRef="packet_length"/>
+            </EntryList>
+            <BaseContainer containerRef="/IPU/completion_failure/completion_failure">
+              <RestrictionCriteria>
+                <ComparisonList>
+                  <Comparison parameterRef="/IPU/completion_failure/failure_code" value="263" comparisonOperator="==" useCalibratedValue="false"/>
+                </ComparisonList>
+              </RestrictionCriteria>
+            </BaseContainer>
+          </SequenceContainer>
+        </ContainerSet>
+      </TelemetryMetaData>
+    </SpaceSystem>
+    <SpaceSystem name="image_too_large">
+      <TelemetryMetaData>
+        <ParameterTypeSet>
+          <IntegerParameterType name="image_id_type" signed="false" sizeInBits="16">
+            <UnitSet/>
+            <IntegerDataEncoding sizeInBits="16" encoding="unsigned"/>
+          </IntegerParameterType>
+          <IntegerParameterType name="width_type" signed="false" sizeInBits="16">
+            <UnitSet>
+              <Unit>px</Unit>
+            </UnitSet>
+            <IntegerDataEncoding sizeInBits="16" encoding="unsigned"/>
+          </IntegerParameterType>
+          <IntegerParameterType name="height_type" signed="false" sizeInBits="16">
+            <UnitSet>
+              <Unit>px</Unit>
+            </UnitSet>
+            <IntegerDataEncoding sizeInBits="16" encoding="unsigned"/>
+          </IntegerParameterType>
+        </ParameterTypeSet>
+        <ParameterSet>
+          <Parameter name="image_id" parameterTypeRef="image_id_type"/>
+          <Parameter name="width" parameterTypeRef="width_type"/>
+          <Parameter name="height" parameterTypeRef="height_type"/>
+        </ParameterSet>
+        <ContainerSet>
+          <SequenceContainer name="image_too_large">
+            <EntryList>
+              <ParameterRefEntry parameterRef="image_id"/>
+              <ParameterRefEntry parameterRef="width"/>
+              <ParameterRefEntry parameterRef="height"/>
+            </EntryList>
+            <BaseContainer containerRef="/IPU/completion_failure/completion_failure">
+              <RestrictionCriteria>
+                <ComparisonList>
+                  <Comparison parameterRef="/IPU/completion_failure/failure_code" value="264" comparisonOperator="==" useCalibratedValue="false"/>
+                </ComparisonList>
+              </RestrictionCriteria>
+            </BaseContainer>
+          </SequenceContainer>
+        </ContainerSet>
+      </TelemetryMetaData>
+    </SpaceSystem>
   </SpaceSystem>
   <SpaceSystem name="housekeeping_report" shortDescription="TM 3,25 housekeeping report">
     <TelemetryMetaData>
@@ -3940,6 +4529,18 @@
             </UnitSet>
             <IntegerDataEncoding sizeInBits="32" encoding="unsigned"/>
           </IntegerParameterType>
+          <IntegerParameterType name="connections_refused_type" signed="false" sizeInBits="32">
+            <UnitSet/>
+            <IntegerDataEncoding sizeInBits="32" encoding="unsigned"/>
+          </IntegerParameterType>
+          <IntegerParameterType name="tm_stored_type" signed="false" sizeInBits="32">
+            <UnitSet/>
+            <IntegerDataEncoding sizeInBits="32" encoding="unsigned"/>
+          </IntegerParameterType>
+          <IntegerParameterType name="tm_store_dropped_type" signed="false" sizeInBits="32">
+            <UnitSet/>
+            <IntegerDataEncoding sizeInBits="32" encoding="unsigned"/>
+          </IntegerParameterType>
         </ParameterTypeSet>
         <ParameterSet>
           <Parameter name="mode" parameterTypeRef="mode_type"/>
@@ -3957,6 +4558,9 @@
           <Parameter name="packets_discarded" parameterTypeRef="packets_discarded_type"/>
           <Parameter name="link_switches" parameterTypeRef="link_switches_type"/>
           <Parameter name="uptime_s" parameterTypeRef="uptime_s_type"/>
+          <Parameter name="connections_refused" parameterTypeRef="connections_refused_type"/>
+          <Parameter name="tm_stored" parameterTypeRef="tm_stored_type"/>
+          <Parameter name="tm_store_dropped" parameterTypeRef="tm_store_dropped_type"/>
         </ParameterSet>
         <ContainerSet>
           <SequenceContainer name="ipu_status">
@@ -3976,6 +4580,9 @@
               <ParameterRefEntry parameterRef="packets_discarded"/>
               <ParameterRefEntry parameterRef="link_switches"/>
               <ParameterRefEntry parameterRef="uptime_s"/>
+              <ParameterRefEntry parameterRef="connections_refused"/>
+              <ParameterRefEntry parameterRef="tm_stored"/>
+              <ParameterRefEntry parameterRef="tm_store_dropped"/>
             </EntryList>
             <BaseContainer containerRef="/IPU/housekeeping_report/housekeeping_report">
               <RestrictionCriteria>
@@ -4233,14 +4840,20 @@
               <Enumeration value="1" label="redundant"/>
             </EnumerationList>
           </EnumeratedParameterType>
+          <IntegerParameterType name="suppressed_type" signed="false" sizeInBits="32">
+            <UnitSet/>
+            <IntegerDataEncoding sizeInBits="32" encoding="unsigned"/>
+          </IntegerParameterType>
         </ParameterTypeSet>
         <ParameterSet>
           <Parameter name="link" parameterTypeRef="link_type"/>
+          <Parameter name="suppressed" parameterTypeRef="suppressed_type"/>
         </ParameterSet>
         <ContainerSet>
           <SequenceContainer name="second_connection_refused">
             <EntryList>
               <ParameterRefEntry parameterRef="link"/>
+              <ParameterRefEntry parameterRef="suppressed"/>
             </EntryList>
             <BaseContainer containerRef="/IPU/low_severity_event/low_severity_event">
               <RestrictionCriteria>
@@ -4406,6 +5019,10 @@
               <Enumeration value="258" label="invalid image record"/>
               <Enumeration value="259" label="unknown parameter"/>
               <Enumeration value="260" label="parameter out of range"/>
+              <Enumeration value="261" label="source not allowed"/>
+              <Enumeration value="262" label="shutting down"/>
+              <Enumeration value="263" label="report too large"/>
+              <Enumeration value="264" label="image too large"/>
             </EnumerationList>
           </EnumeratedParameterType>
         </ParameterTypeSet>
@@ -4531,6 +5148,10 @@
               <Enumeration value="258" label="invalid image record"/>
               <Enumeration value="259" label="unknown parameter"/>
               <Enumeration value="260" label="parameter out of range"/>
+              <Enumeration value="261" label="source not allowed"/>
+              <Enumeration value="262" label="shutting down"/>
+              <Enumeration value="263" label="report too large"/>
+              <Enumeration value="264" label="image too large"/>
             </EnumerationList>
           </EnumeratedParameterType>
           <EnumeratedParameterType name="reason_type">
@@ -4638,6 +5259,10 @@
             <Enumeration value="258" label="invalid image record"/>
             <Enumeration value="259" label="unknown parameter"/>
             <Enumeration value="260" label="parameter out of range"/>
+            <Enumeration value="261" label="source not allowed"/>
+            <Enumeration value="262" label="shutting down"/>
+            <Enumeration value="263" label="report too large"/>
+            <Enumeration value="264" label="image too large"/>
           </EnumerationList>
         </EnumeratedParameterType>
       </ParameterTypeSet>
@@ -4656,6 +5281,159 @@
               <ComparisonList>
                 <Comparison parameterRef="/IPU/pus_service" value="13" comparisonOperator="==" useCalibratedValue="false"/>
                 <Comparison parameterRef="/IPU/pus_subtype" value="16" comparisonOperator="==" useCalibratedValue="false"/>
+                <Comparison parameterRef="/IPU/time_p_field" value="30" comparisonOperator="==" useCalibratedValue="false"/>
+              </ComparisonList>
+            </RestrictionCriteria>
+          </BaseContainer>
+        </SequenceContainer>
+      </ContainerSet>
+    </TelemetryMetaData>
+  </SpaceSystem>
+  <SpaceSystem name="uplink_transfer_status_report" shortDescription="TM 13,129 uplink transfer status report">
+    <TelemetryMetaData>
+      <ParameterTypeSet>
+        <IntegerParameterType name="transaction_id_type" signed="false" sizeInBits="16">
+          <UnitSet/>
+          <IntegerDataEncoding sizeInBits="16" encoding="unsigned"/>
+        </IntegerParameterType>
+        <EnumeratedParameterType name="state_type">
+          <UnitSet/>
+          <IntegerDataEncoding sizeInBits="8" encoding="unsigned"/>
+          <EnumerationList>
+            <Enumeration value="0" label="unknown"/>
+            <Enumeration value="1" label="in progress"/>
+            <Enumeration value="2" label="stored"/>
+            <Enumeration value="3" label="aborted"/>
+          </EnumerationList>
+        </EnumeratedParameterType>
+        <IntegerParameterType name="last_part_type" signed="false" sizeInBits="16">
+          <UnitSet/>
+          <IntegerDataEncoding sizeInBits="16" encoding="unsigned"/>
+        </IntegerParameterType>
+        <IntegerParameterType name="received_type" signed="false" sizeInBits="32">
+          <UnitSet>
+            <Unit>octets</Unit>
+          </UnitSet>
+          <IntegerDataEncoding sizeInBits="32" encoding="unsigned"/>
+        </IntegerParameterType>
+        <IntegerParameterType name="declared_type" signed="false" sizeInBits="32">
+          <UnitSet>
+            <Unit>octets</Unit>
+          </UnitSet>
+          <IntegerDataEncoding sizeInBits="32" encoding="unsigned"/>
+        </IntegerParameterType>
+        <EnumeratedParameterType name="reason_type">
+          <UnitSet/>
+          <IntegerDataEncoding sizeInBits="16" encoding="unsigned"/>
+          <EnumerationList>
+            <Enumeration value="1" label="illegal APID"/>
+            <Enumeration value="2" label="invalid length"/>
+            <Enumeration value="3" label="CRC error"/>
+            <Enumeration value="4" label="unsupported message type"/>
+            <Enumeration value="5" label="invalid application data"/>
+            <Enumeration value="6" label="busy"/>
+            <Enumeration value="16" label="no such image"/>
+            <Enumeration value="17" label="part out of sequence"/>
+            <Enumeration value="18" label="transfer timed out"/>
+            <Enumeration value="32" label="algorithm failure"/>
+            <Enumeration value="33" label="deadline exceeded"/>
+            <Enumeration value="34" label="aborted"/>
+            <Enumeration value="257" label="invalid packet header"/>
+            <Enumeration value="258" label="invalid image record"/>
+            <Enumeration value="259" label="unknown parameter"/>
+            <Enumeration value="260" label="parameter out of range"/>
+            <Enumeration value="261" label="source not allowed"/>
+            <Enumeration value="262" label="shutting down"/>
+            <Enumeration value="263" label="report too large"/>
+            <Enumeration value="264" label="image too large"/>
+          </EnumerationList>
+        </EnumeratedParameterType>
+      </ParameterTypeSet>
+      <ParameterSet>
+        <Parameter name="transaction_id" parameterTypeRef="transaction_id_type"/>
+        <Parameter name="state" parameterTypeRef="state_type"/>
+        <Parameter name="last_part" parameterTypeRef="last_part_type"/>
+        <Parameter name="received" parameterTypeRef="received_type"/>
+        <Parameter name="declared" parameterTypeRef="declared_type"/>
+        <Parameter name="reason" parameterTypeRef="reason_type"/>
+      </ParameterSet>
+      <ContainerSet>
+        <SequenceContainer name="uplink_transfer_status_report">
+          <EntryList>
+            <ParameterRefEntry parameterRef="transaction_id"/>
+            <ParameterRefEntry parameterRef="state"/>
+            <ParameterRefEntry parameterRef="last_part"/>
+            <ParameterRefEntry parameterRef="received"/>
+            <ParameterRefEntry parameterRef="declared"/>
+            <ParameterRefEntry parameterRef="reason"/>
+          </EntryList>
+          <BaseContainer containerRef="/IPU/pus_tm">
+            <RestrictionCriteria>
+              <ComparisonList>
+                <Comparison parameterRef="/IPU/pus_service" value="13" comparisonOperator="==" useCalibratedValue="false"/>
+                <Comparison parameterRef="/IPU/pus_subtype" value="129" comparisonOperator="==" useCalibratedValue="false"/>
+                <Comparison parameterRef="/IPU/time_p_field" value="30" comparisonOperator="==" useCalibratedValue="false"/>
+              </ComparisonList>
+            </RestrictionCriteria>
+          </BaseContainer>
+        </SequenceContainer>
+      </ContainerSet>
+    </TelemetryMetaData>
+  </SpaceSystem>
+  <SpaceSystem name="retrieval_report" shortDescription="TM 15,129 retrieval report">
+    <TelemetryMetaData>
+      <ParameterTypeSet>
+        <EnumeratedParameterType name="store_id_type">
+          <UnitSet/>
+          <IntegerDataEncoding sizeInBits="16" encoding="unsigned"/>
+          <EnumerationList>
+            <Enumeration value="1" label="TM store"/>
+          </EnumerationList>
+        </EnumeratedParameterType>
+        <IntegerParameterType name="replayed_type" signed="false" sizeInBits="16">
+          <UnitSet/>
+          <IntegerDataEncoding sizeInBits="16" encoding="unsigned"/>
+        </IntegerParameterType>
+        <IntegerParameterType name="stored_type" signed="false" sizeInBits="16">
+          <UnitSet/>
+          <IntegerDataEncoding sizeInBits="16" encoding="unsigned"/>
+        </IntegerParameterType>
+        <IntegerParameterType name="oldest_type" signed="false" sizeInBits="16">
+          <UnitSet/>
+          <IntegerDataEncoding sizeInBits="16" encoding="unsigned"/>
+        </IntegerParameterType>
+        <IntegerParameterType name="newest_type" signed="false" sizeInBits="16">
+          <UnitSet/>
+          <IntegerDataEncoding sizeInBits="16" encoding="unsigned"/>
+        </IntegerParameterType>
+        <IntegerParameterType name="dropped_type" signed="false" sizeInBits="32">
+          <UnitSet/>
+          <IntegerDataEncoding sizeInBits="32" encoding="unsigned"/>
+        </IntegerParameterType>
+      </ParameterTypeSet>
+      <ParameterSet>
+        <Parameter name="store_id" parameterTypeRef="store_id_type"/>
+        <Parameter name="replayed" parameterTypeRef="replayed_type"/>
+        <Parameter name="stored" parameterTypeRef="stored_type"/>
+        <Parameter name="oldest" parameterTypeRef="oldest_type"/>
+        <Parameter name="newest" parameterTypeRef="newest_type"/>
+        <Parameter name="dropped" parameterTypeRef="dropped_type"/>
+      </ParameterSet>
+      <ContainerSet>
+        <SequenceContainer name="retrieval_report">
+          <EntryList>
+            <ParameterRefEntry parameterRef="store_id"/>
+            <ParameterRefEntry parameterRef="replayed"/>
+            <ParameterRefEntry parameterRef="stored"/>
+            <ParameterRefEntry parameterRef="oldest"/>
+            <ParameterRefEntry parameterRef="newest"/>
+            <ParameterRefEntry parameterRef="dropped"/>
+          </EntryList>
+          <BaseContainer containerRef="/IPU/pus_tm">
+            <RestrictionCriteria>
+              <ComparisonList>
+                <Comparison parameterRef="/IPU/pus_service" value="15" comparisonOperator="==" useCalibratedValue="false"/>
+                <Comparison parameterRef="/IPU/pus_subtype" value="129" comparisonOperator="==" useCalibratedValue="false"/>
                 <Comparison parameterRef="/IPU/time_p_field" value="30" comparisonOperator="==" useCalibratedValue="false"/>
               </ComparisonList>
             </RestrictionCriteria>

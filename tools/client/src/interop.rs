@@ -1,5 +1,5 @@
-//! Running an independent Python decoder (tests/python/requirements.txt) from a Rust test: the
-//! script prints one JSON object; exit code 3 means a Python module is missing.
+//! Running an independent Python decoder (tests/python/requirements*.txt) from a Rust test: the
+//! script prints one JSON object; exit code 3 means a Python module (or Java, for Yamcs) is missing.
 
 use std::io::Write;
 use std::path::Path;
@@ -28,9 +28,10 @@ pub fn run_python_json(script: &Path, args: &[&str]) -> Option<Value> {
     };
     if output.status.code() == Some(3) {
         let why = String::from_utf8_lossy(&output.stderr);
-        assert!(!in_ci, "Python module missing in CI: {why}");
+        assert!(!in_ci, "missing in CI: {why}");
         skipped(&format!(
-            "{}; pip install -r tests/python/requirements.txt to run this test",
+            "{}; .ci/run installs what the interop tests need (tests/python/requirements*.txt, a \
+             Java runtime for Yamcs)",
             why.trim()
         ));
         return None;
@@ -44,11 +45,11 @@ pub fn run_python_json(script: &Path, args: &[&str]) -> Option<Value> {
     Some(serde_json::from_slice(&output.stdout).expect("the script prints one JSON object"))
 }
 
-/// The note of a skipped interop test, written to the process's stderr itself: the test harness
+/// The note of a skipped test, written to the process's stderr itself: the test harness
 /// captures `eprintln!` of a passing test, and a silent skip would read as a pass.
-fn skipped(why: &str) {
+pub fn skipped(why: &str) {
     let _ = writeln!(
         std::io::stderr(),
-        "\n!!!!! NOTE: Python interop test SKIPPED: {why}\n"
+        "\n!!!!! NOTE: test SKIPPED: {why}\n"
     );
 }

@@ -929,7 +929,14 @@ enum CommandEntry {
 fn command_variants(fields: &[Field]) -> Vec<(String, Vec<CommandEntry>)> {
     let mut variants: Vec<(String, Vec<CommandEntry>)> = vec![(String::new(), Vec::new())];
     let mut last_code: Option<(&'static str, ParamType, CodeTable)> = None;
-    for field in fields {
+    for (at, field) in fields.iter().enumerate() {
+        let selects_variant = matches!(
+            fields.get(at + 1),
+            Some(Field {
+                kind: FieldKind::Variant(_),
+                ..
+            })
+        );
         let extend = |variants: Vec<(String, Vec<CommandEntry>)>,
                       options: Vec<(String, Vec<CommandEntry>)>|
          -> Vec<(String, Vec<CommandEntry>)> {
@@ -951,8 +958,20 @@ fn command_variants(fields: &[Field]) -> Vec<(String, Vec<CommandEntry>)> {
             out
         };
         match field.kind {
-            FieldKind::Code(t, table) if table.variant(table.codes()[0].0).is_some() => {
+            FieldKind::Code(t, table) if selects_variant => {
                 last_code = Some((field.name, t, table));
+            }
+            // A code of a one-value table (the HK structure, the packet store) has nothing to
+            // choose: fixed, so that the command needs no argument for it.
+            FieldKind::Code(t, table) if table.codes().len() == 1 => {
+                let value = table.codes()[0].0;
+                for (_, entries) in &mut variants {
+                    entries.push(CommandEntry::Fixed {
+                        name: field.name.to_string(),
+                        value,
+                        bits: t.wire_len() * 8,
+                    });
+                }
             }
             FieldKind::Variant(table) => {
                 let (code_name, t, _) = last_code.expect("a variant follows its code field");
