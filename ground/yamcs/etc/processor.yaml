@@ -8,6 +8,9 @@ realtime:
     - class: org.yamcs.algorithms.AlgorithmManager
     - class: org.yamcs.parameter.LocalParameterManager
   config:
+    # TCs up to the ICD's maximum packet length (the image parts of 13,9..13,11); Yamcs' default
+    # buffer is 4096 octets.
+    maxTcSize: 65542
     subscribeAll: true
     generateEvents: true
     tmProcessor:
