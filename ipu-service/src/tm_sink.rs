@@ -41,7 +41,7 @@ impl TmSink {
         let message_type = message.report.message_type();
         let time = self.clock.now();
         let packet = Bytes::from(message.to_vec(&self.counters, time)?);
-        debug!(%message_type, len = packet.len(), dest = message.destination_id, ?route, "TM");
+        debug!(%message_type, len = packet.len(), dest = message.destination_id, %route, "TM");
         let sequence_count = u16::from_be_bytes([packet[2], packet[3]]) & MAX_SEQUENCE_COUNT;
         match self.links.send(route, packet.clone()) {
             Ok(()) => {

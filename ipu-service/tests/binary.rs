@@ -1,5 +1,6 @@
 //! The `ipu-service` binary as an operator runs it: JSON logs whose lines carry the TC's APID,
-//! sequence count, message type and image ID, and an orderly stop on SIGTERM.
+//! sequence count, message type and image ID, and a link event's link and peer, as JSON fields;
+//! and an orderly stop on SIGTERM.
 
 use std::io::{BufRead, BufReader};
 use std::net::SocketAddr;
@@ -14,6 +15,8 @@ use transport::client::{ClientConfig, SpwClient};
 struct Service {
     child: Child,
     lines: std::io::Lines<BufReader<ChildStdout>>,
+    /// Lines read past while looking for another message, in order.
+    backlog: Vec<Value>,
 }
 
 impl Service {
@@ -33,7 +36,11 @@ impl Service {
             .spawn()
             .expect("the binary starts");
         let lines = BufReader::new(child.stdout.take().expect("piped")).lines();
-        Self { child, lines }
+        Self {
+            child,
+            lines,
+            backlog: Vec::new(),
+        }
     }
 
     /// The next JSON log line (the test fails if the process ends first).
@@ -46,12 +53,21 @@ impl Service {
         serde_json::from_str(&line).unwrap_or_else(|e| panic!("not JSON ({e}): {line}"))
     }
 
+    /// The first line logged with `message`, read already or not.
     fn until(&mut self, message: &str) -> Value {
+        if let Some(at) = self
+            .backlog
+            .iter()
+            .position(|l| l["fields"]["message"] == message)
+        {
+            return self.backlog.remove(at);
+        }
         loop {
             let line = self.next_line();
             if line["fields"]["message"] == message {
                 return line;
             }
+            self.backlog.push(line);
         }
     }
 }
@@ -63,7 +79,7 @@ impl Drop for Service {
 }
 
 #[test]
-fn json_logs_carry_the_tc_identity_and_sigterm_stops_the_service() {
+fn json_logs_carry_the_tc_identity_and_link_fields_and_sigterm_stops_the_service() {
     let mut service = Service::start();
     let listening = service.until("IPU listening");
     let nominal: SocketAddr = listening["fields"]["nominal"]
@@ -97,6 +113,18 @@ fn json_logs_carry_the_tc_identity_and_sigterm_stops_the_service() {
             }
         }
     });
+
+    // The link-up event: its data are JSON fields, not Rust debug text in one string.
+    let up = service.until("link event");
+    let fields = &up["fields"];
+    assert_eq!(fields["event"], "up", "{up}");
+    assert_eq!(fields["link"], "nominal", "{up}");
+    let peer: SocketAddr = fields["peer"]
+        .as_str()
+        .expect("peer field")
+        .parse()
+        .expect("the peer is an address");
+    assert!(peer.ip().is_loopback() && peer.port() != 0, "{up}");
 
     let line = service.until("TC");
     let span = &line["span"];

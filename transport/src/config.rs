@@ -65,6 +65,15 @@ pub enum Route {
     Unsolicited,
 }
 
+impl std::fmt::Display for Route {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Route::ReplyTo(link) => write!(f, "reply on {link}"),
+            Route::Unsolicited => f.write_str("unsolicited"),
+        }
+    }
+}
+
 /// TCP keepalive on accepted link sockets: a peer that vanished without a close (power cut, cable,
 /// crashed host) is declared lost after about `idle + interval * retries`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

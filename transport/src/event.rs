@@ -104,6 +104,21 @@ pub enum DownReason {
     Shutdown,
 }
 
+impl std::fmt::Display for DownReason {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            DownReason::Closed => f.write_str("closed by the client"),
+            DownReason::FramingError => f.write_str("framing error"),
+            DownReason::WriteStalled => f.write_str("client does not read its TM"),
+            DownReason::PartialFrameTimeout => f.write_str("partial-frame timeout"),
+            DownReason::IdleTimeout => f.write_str("idle timeout"),
+            DownReason::Io(kind) => write!(f, "socket error: {kind}"),
+            DownReason::ServiceGone => f.write_str("service gone"),
+            DownReason::Shutdown => f.write_str("shutdown"),
+        }
+    }
+}
+
 /// A framing error, without the I/O cases (which are link losses, not framing errors).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum FramingFault {

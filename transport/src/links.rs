@@ -141,7 +141,6 @@ impl Shared {
     /// discards, time-codes, TM drops) only take the first half of the channel, so that a flood of
     /// them cannot crowd out the link state events (up, down, switch, refusal, framing error).
     fn emit(&self, event: LinkEvent) {
-        debug!(?event, "link event");
         let per_packet = matches!(
             event,
             LinkEvent::EepDiscarded { .. }
@@ -692,7 +691,7 @@ async fn serve_connection<R, W>(
     }
     drop(probe);
     if current {
-        info!(%link, ?reason, unsent_count, "link down");
+        info!(%link, %reason, unsent_count, "link down");
         shared.emit(LinkEvent::Down { link, reason });
         shared.emit_all(events);
         shared.wakers[link.partner().index()].notify_one();
@@ -965,7 +964,7 @@ async fn read_spacewire<R: AsyncRead + Unpin>(
                 return Some(DownReason::FramingError);
             }
             Next::TimedOut(reason, truncated) => {
-                warn!(%link, ?reason, "link cut");
+                warn!(%link, %reason, "link cut");
                 if let Some(FrameError::Truncated { buffered }) = truncated {
                     packet_cut_at_link_loss(shared, link, buffered);
                 }
@@ -1012,7 +1011,7 @@ async fn read_raw<R: AsyncRead + Unpin>(
                 return Some(DownReason::FramingError);
             }
             Next::TimedOut(reason, truncated) => {
-                warn!(%link, ?reason, "port cut");
+                warn!(%link, %reason, "port cut");
                 if let Some(RawStreamError::Truncated(len)) = truncated {
                     packet_cut_at_link_loss(shared, link, len);
                 }
@@ -1090,7 +1089,11 @@ async fn write_loop<W: AsyncWrite + Unpin>(
                 return (Some(DownReason::Io(err.kind())), batch);
             }
             Err(_elapsed) => {
-                warn!(%link, ?write_timeout, "client does not read its TM: link declared lost");
+                warn!(
+                    %link,
+                    write_timeout_ms = write_timeout.as_millis(),
+                    "client does not read its TM: link declared lost"
+                );
                 connection.cancel();
                 return (Some(DownReason::WriteStalled), batch);
             }

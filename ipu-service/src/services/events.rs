@@ -21,7 +21,7 @@ impl Outbox {
 
 /// Raises the PUS event of a link-layer event, for those the ICD has one for.
 pub(crate) fn on_link_event(out: &mut Outbox, event: LinkEvent) {
-    info!(?event, "link event");
+    log_link_event(&event);
     let pus_event = match event {
         LinkEvent::Up { link, .. } => pus_link(link).map(|link| Event::LinkUp { link }),
         LinkEvent::Down { link, .. } => pus_link(link).map(|link| Event::LinkDown { link }),
@@ -47,6 +47,38 @@ pub(crate) fn on_link_event(out: &mut Outbox, event: LinkEvent) {
     };
     if let Some(event) = pus_event {
         out.emit(event);
+    }
+}
+
+/// The link event as a log line whose data are fields (`link`, `peer`, ...), for JSON logs.
+fn log_link_event(event: &LinkEvent) {
+    match event {
+        LinkEvent::Up { link, peer } => info!(event = "up", %link, %peer, "link event"),
+        LinkEvent::Down { link, reason } => info!(event = "down", %link, %reason, "link event"),
+        LinkEvent::Switched { from, to } => info!(event = "switched", %from, %to, "link event"),
+        LinkEvent::BusyRefused {
+            link,
+            peer,
+            suppressed,
+        } => info!(event = "busy_refused", %link, %peer, suppressed, "link event"),
+        LinkEvent::EepDiscarded {
+            link,
+            len,
+            at_link_loss,
+        } => info!(event = "eep_discarded", %link, len, at_link_loss, "link event"),
+        LinkEvent::FramingError { link, fault } => info!(
+            event = "framing_error",
+            %link,
+            reason = framing_reason(*fault).name(),
+            "link event"
+        ),
+        LinkEvent::Discarded { link, reason } => {
+            info!(event = "discarded", %link, %reason, "link event");
+        }
+        LinkEvent::TimeCode { link, code } => info!(event = "time_code", %link, code, "link event"),
+        LinkEvent::TmDropped { route, len } => {
+            info!(event = "tm_dropped", %route, len, "link event");
+        }
     }
 }
 

@@ -31,7 +31,7 @@ impl Outbox {
     /// Refuses a well-formed TC (busy, no such image, parameter cross-check): its 1,2.
     pub(crate) fn reject(&mut self, request: Request, notice: FailureNotice) {
         let header = &request.header;
-        warn!(message_type = %header.message_type, ?notice, "TC refused");
+        warn!(message_type = %header.message_type, %notice, "TC refused");
         self.tcs.rejected = self.tcs.rejected.wrapping_add(1);
         let message = verification::reject_header(header, notice);
         self.send(request.route(), message);
