@@ -1,4 +1,5 @@
-"""A ground operator on Yamcs (through yamcs-client, Yamcs' HTTP API), for tests/tests/yamcs.rs.
+"""A ground operator on Yamcs (through yamcs-client, Yamcs' HTTP API), for
+tools/ipu/tests/yamcs.rs.
 
   yamcs_ground.py drive HTTP_PORT RECORD_FILE IMAGE_ID
       waits for Yamcs and its link to the IPU, then commands from Yamcs: 17,1, 20,1 (all
@@ -7,7 +8,8 @@
       verification and the decoded values of 3,25, 20,2 and 220,1.
   yamcs_ground.py clamb HTTP_PORT IMAGE_ID
       waits until the 220,1 of image IMAGE_ID reaches Yamcs (sent by another client, seen
-      through the ground tap) and prints its decoded values.
+      through the ground tap) and prints its decoded values, live ("realtime") and as Yamcs'
+      parameter archive holds them ("archive").
 
 Prints one JSON object. Every wait is bounded. Exit code 3: yamcs-client is missing.
 """
@@ -118,13 +120,33 @@ def clamb_of(processor, image_id):
         values(processor, "clamb_report", CLAMB)))
 
 
+def archived(client, processor, image_id):
+    """The 220,1 fields in the parameter archive at the generation time of the live 220,1."""
+    at = processor.get_parameter_value("/IPU/clamb_report/image_id", from_cache=True)
+    archive = client.get_archive(INSTANCE)
+
+    def probe():
+        record = {}
+        for name in CLAMB:
+            found = [v for v in archive.list_parameter_values(f"/IPU/clamb_report/{name}")
+                     if v.generation_time == at.generation_time]
+            if not found:
+                return None
+            record[name] = found[0].eng_value
+        return record if record["image_id"] == image_id else None
+
+    return until(f"the 220,1 of image {image_id} in the parameter archive", probe)
+
+
 def main():
     mode, port = sys.argv[1], int(sys.argv[2])
     if mode == "drive":
         drive(port, sys.argv[3], int(sys.argv[4]))
     elif mode == "clamb":
-        _, processor = connect(port)
-        print(json.dumps({"clamb": clamb_of(processor, int(sys.argv[3]))}))
+        client, processor = connect(port)
+        image_id = int(sys.argv[3])
+        realtime = clamb_of(processor, image_id)
+        print(json.dumps({"realtime": realtime, "archive": archived(client, processor, image_id)}))
     else:
         sys.exit(f"unknown mode {mode}")
 

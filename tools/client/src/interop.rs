@@ -48,8 +48,5 @@ pub fn run_python_json(script: &Path, args: &[&str]) -> Option<Value> {
 /// The note of a skipped test, written to the process's stderr itself: the test harness
 /// captures `eprintln!` of a passing test, and a silent skip would read as a pass.
 pub fn skipped(why: &str) {
-    let _ = writeln!(
-        std::io::stderr(),
-        "\n!!!!! NOTE: test SKIPPED: {why}\n"
-    );
+    let _ = writeln!(std::io::stderr(), "\n!!!!! NOTE: test SKIPPED: {why}\n");
 }
