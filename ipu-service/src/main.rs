@@ -105,12 +105,13 @@ fn main() -> anyhow::Result<()> {
         .build()
         .context("starting the async runtime")?;
     runtime.block_on(async {
+        let signal = stop_signal();
         let ipu = ipu_service::start_ipsw(&config)
             .await
             .context("binding the SpaceWire link listeners")?;
         let token = ipu.shutdown_token();
         tokio::spawn(async move {
-            wait_for_signal().await;
+            signal.await;
             tracing::info!("signal received: shutting down");
             token.cancel();
         });
@@ -165,32 +166,42 @@ fn apply_overrides(cli: &Cli, config: &mut ServiceConfig) -> anyhow::Result<()> 
     Ok(())
 }
 
-async fn wait_for_signal() {
-    #[cfg(unix)]
-    {
-        use tokio::signal::unix::{SignalKind, signal};
-        match signal(SignalKind::terminate()) {
-            Ok(mut term) => {
-                tokio::select! {
-                    () = ctrl_c() => {}
-                    _ = term.recv() => {}
+/// Returns on SIGINT or SIGTERM. The handlers are installed by this call, before the links
+/// listen: installed on the signal task's first poll instead, a SIGTERM soon after start could
+/// still end the process at once on a loaded machine. A signal whose handler cannot be installed
+/// is logged and not waited for (the service then runs until the other signal, or until killed).
+#[cfg(unix)]
+fn stop_signal() -> impl std::future::Future<Output = ()> {
+    use tokio::signal::unix::{Signal, SignalKind, signal};
+    let install = |kind: SignalKind, name: &str| -> Option<Signal> {
+        signal(kind)
+            .inspect_err(|error| tracing::warn!(%error, signal = name, "no signal handler"))
+            .ok()
+    };
+    let term = install(SignalKind::terminate(), "SIGTERM");
+    let int = install(SignalKind::interrupt(), "SIGINT");
+    async move {
+        let received = |s: Option<Signal>| async move {
+            match s {
+                Some(mut s) => {
+                    s.recv().await;
                 }
+                None => std::future::pending::<()>().await,
             }
-            Err(error) => {
-                tracing::warn!(%error, "no SIGTERM handler: stop the service with SIGINT");
-                ctrl_c().await;
-            }
+        };
+        tokio::select! {
+            () = received(term) => {}
+            () = received(int) => {}
         }
     }
-    #[cfg(not(unix))]
-    ctrl_c().await;
 }
 
-/// Returns on SIGINT; never, if its handler cannot be installed (the service then runs until
-/// it is killed, rather than stopping at once).
-async fn ctrl_c() {
-    if let Err(error) = tokio::signal::ctrl_c().await {
-        tracing::warn!(%error, "no SIGINT handler");
-        std::future::pending::<()>().await;
+#[cfg(not(unix))]
+fn stop_signal() -> impl std::future::Future<Output = ()> {
+    async {
+        if let Err(error) = tokio::signal::ctrl_c().await {
+            tracing::warn!(%error, "no SIGINT handler");
+            std::future::pending::<()>().await;
+        }
     }
 }

@@ -20,9 +20,10 @@
 //! - TC: an abstract `pus_tc` (primary and secondary header; Yamcs' PUS command postprocessor
 //!   fills the sequence count, the length and the CRC) and one meta-command per message type;
 //!   a variant (8,1 functions) gives one meta-command per code (`process_image`), a list one
-//!   element (20,1 also with an empty list: every parameter), and a list of parameter values one
-//!   meta-command per parameter (`set_bright_pixel_threshold`), its value checked against the
-//!   parameter's range. Verifiers: acceptance (1,1/1,2) and completion (1,7/1,8) on every
+//!   element (20,1 also with an empty list: every parameter), a list of parameter values one
+//!   meta-command per parameter (`set_parameter_bright_pixel_threshold`), its value checked
+//!   against the parameter's range, and a code of a one-value table (the HK structure, the packet
+//!   store) a fixed value. Verifiers: acceptance (1,1/1,2) and completion (1,7/1,8) on every
 //!   command, start (1,3/1,4) on process image, the one request with an execution start.
 
 use std::fmt::Write as _;
