@@ -51,8 +51,9 @@ fn the_demo_runs_and_prints_each_result_beside_its_truth() {
     assert_eq!(rows.len(), 2, "{stdout}");
     let mut sum = [0.0; 2];
     for (row, frame) in rows.iter().zip([0.0, 99.0]) {
-        // frame, range km, phase | truth x, y, CLAMB x, y, err | radius t/e | range t/e | ms ms
-        assert_eq!(row.len(), 14, "{row:?}");
+        // frame, range km, phase | truth x, y, CLAMB x, y, err, sigma x/y | radius t/e | range
+        // t/e | ms ms
+        assert_eq!(row.len(), 16, "{row:?}");
         assert_eq!(row[0], frame);
         assert!((8.0..21.0).contains(&row[1]), "range {} km", row[1]);
         assert!((65.0..95.0).contains(&row[2]), "phase {} deg", row[2]);
@@ -60,8 +61,10 @@ fn the_demo_runs_and_prints_each_result_beside_its_truth() {
         // The printed error is the distance of the printed centres (0.1 px rounding).
         assert!((dx.hypot(dy) - row[7]).abs() < 0.15, "{row:?}");
         assert!(row[7] < CENTRE_ERROR_BOUND_PX, "centre error {} px", row[7]);
+        // TM 220,1 revision 1.1: the improved chain reports the centre's sigma.
+        assert!(row[8] > 0.0 && row[9] > 0.0, "{row:?}");
         // The range in km and in m agree.
-        assert!((row[10] / 1e3 - row[1]).abs() < 0.01, "{row:?}");
+        assert!((row[12] / 1e3 - row[1]).abs() < 0.01, "{row:?}");
         sum[0] += dx.abs();
         sum[1] += dy.abs();
     }
