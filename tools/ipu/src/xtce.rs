@@ -391,17 +391,35 @@ fn parameter_value_kind(def: &ParamDef) -> FieldKind {
 // ---------------------------------------------------------------------------------------------
 // Telemetry.
 
+/// A `Parameter` element: `name` of the type `type_ref`.
+fn parameter_element(name: &str, type_ref: String) -> String {
+    Xml::fragment(|x| {
+        x.empty(
+            "Parameter",
+            &[("name", s(name)), ("parameterTypeRef", type_ref)],
+        );
+    })
+}
+
 fn parameter(system: &mut SpaceSystem, name: &str, kind: FieldKind, unit: &str) {
     let type_name = format!("{name}_type");
     system
         .parameter_types
         .push(field_type(Flavour::Parameter, &type_name, kind, unit, None));
-    system.parameters.push(Xml::fragment(|x| {
-        x.empty(
-            "Parameter",
-            &[("name", s(name)), ("parameterTypeRef", type_name)],
-        );
-    }));
+    system.parameters.push(parameter_element(name, type_name));
+}
+
+/// An unsigned header field of `bits` and its parameter, `name` of the type `name_type`.
+fn header_parameter(root: &mut SpaceSystem, name: &str, bits: usize) {
+    let type_name = format!("{name}_type");
+    root.parameter_types.push(integer_type(
+        Flavour::Parameter,
+        &type_name,
+        bits,
+        "-",
+        None,
+    ));
+    root.parameters.push(parameter_element(name, type_name));
 }
 
 /// One comparison `parameter == value` on the raw value.
@@ -481,22 +499,7 @@ fn headers(root: &mut SpaceSystem) {
         ("time_p_field", 8),
     ];
     for (name, bits) in primary.iter().chain(&secondary) {
-        root.parameter_types.push(integer_type(
-            Flavour::Parameter,
-            &format!("{name}_type"),
-            *bits,
-            "-",
-            None,
-        ));
-        root.parameters.push(Xml::fragment(|x| {
-            x.empty(
-                "Parameter",
-                &[
-                    ("name", s(name)),
-                    ("parameterTypeRef", format!("{name}_type")),
-                ],
-            );
-        }));
+        header_parameter(root, name, *bits);
     }
     // The TM time: CUC 4+2 after its P-field, seconds since 1958-01-01 TAI.
     root.parameter_types.push(Xml::fragment(|x| {
@@ -512,33 +515,11 @@ fn headers(root: &mut SpaceSystem) {
         x.close("ReferenceTime");
         x.close("AbsoluteTimeParameterType");
     }));
-    root.parameters.push(Xml::fragment(|x| {
-        x.empty(
-            "Parameter",
-            &[
-                ("name", s("tm_time")),
-                ("parameterTypeRef", s("tm_time_type")),
-            ],
-        );
-    }));
+    root.parameters
+        .push(parameter_element("tm_time", s("tm_time_type")));
     // The request ID of ST[1], shared by every verification report.
     for (name, bits) in [("request_apid", 11), ("request_sequence_count", 14)] {
-        root.parameter_types.push(integer_type(
-            Flavour::Parameter,
-            &format!("{name}_type"),
-            bits,
-            "-",
-            None,
-        ));
-        root.parameters.push(Xml::fragment(|x| {
-            x.empty(
-                "Parameter",
-                &[
-                    ("name", s(name)),
-                    ("parameterTypeRef", format!("{name}_type")),
-                ],
-            );
-        }));
+        header_parameter(root, name, bits);
     }
     root.containers.push(Xml::fragment(|x| {
         x.open("SequenceContainer", &[("name", s("ccsds_packet"))]);
@@ -704,12 +685,10 @@ fn array(build: &mut TmBuild<'_>, name: &str, count: &str, fields: &[Field]) {
         x.close("DimensionList");
         x.close("ArrayParameterType");
     }));
-    build.system.parameters.push(Xml::fragment(|x| {
-        x.empty(
-            "Parameter",
-            &[("name", s(name)), ("parameterTypeRef", array_type)],
-        );
-    }));
+    build
+        .system
+        .parameters
+        .push(parameter_element(name, array_type));
 }
 
 /// `count x (parameter ID | value)`: one slot per row of the parameter table; in slot k the ID
