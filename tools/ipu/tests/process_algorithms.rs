@@ -5,6 +5,8 @@
 //! algorithm against `ipu process`. Bad input: an empty image, one body when the moon is asked, a
 //! flat reference, a reference of another size, options that do not apply.
 
+mod common;
+
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -39,33 +41,10 @@ fn sun_arg() -> String {
     format!("{},{},{}", s[0], s[1], s[2])
 }
 
-/// Lambertian spheres `(cx, cy, r)` lit from `sun`, 200 DN at normal incidence, 4 x 4
-/// supersampled, on a black sky (independent of clamb-core).
+/// Lambertian spheres `(cx, cy, r)` lit from `sun`, 200 DN at normal incidence, on the tests'
+/// 256 x 256 black sky.
 fn spheres(bodies: &[(f64, f64, f64)], sun: [f64; 3]) -> GrayImage {
-    const SS: usize = 4;
-    let mut pixels = vec![0u16; SIDE * SIDE];
-    for y in 0..SIDE {
-        for x in 0..SIDE {
-            let mut sum = 0.0;
-            for sy in 0..SS {
-                for sx in 0..SS {
-                    let px = x as f64 - 0.5 + (sx as f64 + 0.5) / SS as f64;
-                    let py = y as f64 - 0.5 + (sy as f64 + 0.5) / SS as f64;
-                    for &(cx, cy, r) in bodies {
-                        let (u, v) = ((px - cx) / r, (py - cy) / r);
-                        let rr = u * u + v * v;
-                        if rr < 1.0 {
-                            let n = [u, v, -(1.0 - rr).sqrt()];
-                            sum += (n[0] * sun[0] + n[1] * sun[1] + n[2] * sun[2]).max(0.0);
-                            break;
-                        }
-                    }
-                }
-            }
-            pixels[y * SIDE + x] = (200.0 * sum / (SS * SS) as f64).round().min(255.0) as u16;
-        }
-    }
-    GrayImage::new(SIDE, SIDE, BitDepth::Eight, pixels).unwrap()
+    common::lambert_spheres(SIDE, bodies, sun, 200.0)
 }
 
 /// A smooth random texture (Gaussian blobs on grey) sampled at `(x - dx, y - dy)`: the content

@@ -5,6 +5,8 @@
 //! parameters), the output files, resumption, the TM archive walked by `pus`, and the CLI's exit
 //! status.
 
+mod common;
+
 use std::f64::consts::FRAC_1_SQRT_2;
 use std::net::SocketAddr;
 use std::path::{Path, PathBuf};
@@ -20,32 +22,6 @@ use pus::ids::{FailureCode, MessageType};
 use pus::tm::{TmReport, parse_tm};
 
 const SIDE: usize = 256;
-
-/// A Lambertian sphere of `radius` px at (`cx`, `cy`) lit from `sun`, 4 x 4 supersampled, on a
-/// black sky (the black-box tests' analytic renderer, independent of clamb-core).
-fn lambert_sphere(cx: f64, cy: f64, radius: f64, sun: [f64; 3], peak: f64) -> GrayImage {
-    const SS: usize = 4;
-    let mut pixels = vec![0u16; SIDE * SIDE];
-    for y in 0..SIDE {
-        for x in 0..SIDE {
-            let mut sum = 0.0;
-            for sy in 0..SS {
-                for sx in 0..SS {
-                    let u = (x as f64 - 0.5 + (sx as f64 + 0.5) / SS as f64 - cx) / radius;
-                    let v = (y as f64 - 0.5 + (sy as f64 + 0.5) / SS as f64 - cy) / radius;
-                    let rr = u * u + v * v;
-                    if rr < 1.0 {
-                        let n = [u, v, -(1.0 - rr).sqrt()];
-                        let cos = n[0] * sun[0] + n[1] * sun[1] + n[2] * sun[2];
-                        sum += cos.max(0.0);
-                    }
-                }
-            }
-            pixels[y * SIDE + x] = (peak * sum / (SS * SS) as f64).round().clamp(0.0, 255.0) as u16;
-        }
-    }
-    GrayImage::new(SIDE, SIDE, clamb_core::BitDepth::Eight, pixels).unwrap()
-}
 
 fn quiet_config() -> ServiceConfig {
     let mut config = ServiceConfig::ephemeral();
@@ -86,7 +62,8 @@ const SCENES: [Scene; 3] = [
 fn write_set(dir: &Path) -> Vec<GrayImage> {
     let mut images = Vec::new();
     for s in &SCENES {
-        let image = lambert_sphere(s.centre[0], s.centre[1], s.radius, s.sun, 220.0);
+        let image =
+            common::lambert_spheres(SIDE, &[(s.centre[0], s.centre[1], s.radius)], s.sun, 220.0);
         ipu_tools::imageio::write_png(&dir.join(s.file), &image).unwrap();
         images.push(image);
     }
@@ -448,7 +425,8 @@ fn cli_uses_a_truth_file_and_exits_non_zero_when_an_image_fails() {
     let input = work.path().join("campaign");
     std::fs::create_dir(&input).unwrap();
     let s = &SCENES[1];
-    let image = lambert_sphere(s.centre[0], s.centre[1], s.radius, s.sun, 220.0);
+    let image =
+        common::lambert_spheres(SIDE, &[(s.centre[0], s.centre[1], s.radius)], s.sun, 220.0);
     ipu_tools::imageio::write_png(&input.join("frame_001.png"), &image).unwrap();
     // A truth file in the layout `ipu scene` writes (the truth nested per body).
     let truth = input.join(replay::FOLDER_TRUTH_FILE);

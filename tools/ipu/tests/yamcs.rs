@@ -9,6 +9,8 @@
 //! yamcs-client the test fails when the `CI` environment variable is set, else it prints a loud
 //! note and passes (`.ci/run` installs them: `tests/python/requirements-ground.txt`, a JRE).
 
+mod common;
+
 use std::net::TcpListener;
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
@@ -101,30 +103,9 @@ fn yamcs_lib() -> Option<String> {
 }
 
 /// A Lambertian sphere of radius 40 px at (83.25, 71.5) on 160 x 160 pixels, lit from +x (the
-/// sun along the image's x axis), 4 x 4 supersampled: the black-box tests' analytic renderer.
+/// sun along the image's x axis): the black-box tests' analytic scene.
 fn sphere() -> GrayImage {
-    const SS: usize = 4;
-    const SIDE: usize = 160;
-    let (cx, cy, radius) = (83.25, 71.5, 40.0);
-    let mut pixels = vec![0u16; SIDE * SIDE];
-    for y in 0..SIDE {
-        for x in 0..SIDE {
-            let mut sum = 0.0;
-            for sy in 0..SS {
-                for sx in 0..SS {
-                    let u = (x as f64 - 0.5 + (sx as f64 + 0.5) / SS as f64 - cx) / radius;
-                    let v = (y as f64 - 0.5 + (sy as f64 + 0.5) / SS as f64 - cy) / radius;
-                    // The lit side of the visible hemisphere: the normal's x component.
-                    if u * u + v * v < 1.0 {
-                        sum += u.max(0.0);
-                    }
-                }
-            }
-            pixels[y * SIDE + x] =
-                (220.0 * sum / (SS * SS) as f64).round().clamp(0.0, 255.0) as u16;
-        }
-    }
-    GrayImage::new(SIDE, SIDE, clamb_core::BitDepth::Eight, pixels).unwrap()
+    common::lambert_spheres(160, &[(83.25, 71.5, 40.0)], [1.0, 0.0, 0.0], 220.0)
 }
 
 /// The ICD image record of `image` (8-bit grey).
