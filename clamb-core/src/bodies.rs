@@ -9,6 +9,10 @@
 //! Dimorphos' lit area is about 4 % of Didymos' at equal phase) set to zero, below any
 //! threshold, so that no later stage sees it.
 //!
+//! A component cut by the image border is blanked too, whatever its size, unless the target's own
+//! component reaches the border: a sliver of Dimorphos at the edge is no island of Didymos, and
+//! left in place it would make the target look cut by the border.
+//!
 //! Bodies whose lit cells touch are one component and are left as they are: a transit or an
 //! occultation is not separated here. A cell is `CELL` working pixels wide, so two bodies closer
 //! than about a cell count as touching. Smaller components are left in place: islands of the
@@ -54,6 +58,8 @@ pub struct BodySeparator {
     parent: Vec<u32>,
     /// Lit pixels of the component whose root is the cell (0 elsewhere).
     sums: Vec<u32>,
+    /// Whether the component whose root is the cell has a cell on the grid's border.
+    at_border: Vec<bool>,
 }
 
 impl BodySeparator {
@@ -68,6 +74,7 @@ impl BodySeparator {
             lit: vec![0; grid_width * grid_height],
             parent: vec![ROOT; grid_width * grid_height],
             sums: vec![0; grid_width * grid_height],
+            at_border: vec![false; grid_width * grid_height],
         }
     }
 
@@ -82,13 +89,15 @@ impl BodySeparator {
             return Separation::default();
         };
         let kept_pixels = self.sums[keep as usize];
+        let target_at_border = self.at_border[keep as usize];
         let mut masked_pixels = 0;
         for cell in 0..self.lit.len() {
             if self.lit[cell] == 0 {
                 continue;
             }
-            let root = self.find(cell);
-            if root == keep || !is_body(self.sums[root as usize], kept_pixels) {
+            let root = self.find(cell) as usize;
+            let cut_sliver = self.at_border[root] && !target_at_border;
+            if root == keep as usize || !(is_body(self.sums[root], kept_pixels) || cut_sliver) {
                 continue;
             }
             masked_pixels += self.lit[cell];
@@ -105,13 +114,17 @@ impl BodySeparator {
         }
     }
 
-    /// Each component's lit pixels, at its root.
+    /// Each component's lit pixels, and whether it reaches the grid's border, at its root.
     fn sum_components(&mut self) {
         self.sums.fill(0);
+        self.at_border.fill(false);
+        let (gw, gh) = (self.grid_width, self.grid_height);
         for cell in 0..self.lit.len() {
             if self.lit[cell] != 0 {
                 let root = self.find(cell) as usize;
                 self.sums[root] += self.lit[cell];
+                let (gx, gy) = (cell % gw, cell / gw);
+                self.at_border[root] |= gx == 0 || gy == 0 || gx + 1 == gw || gy + 1 == gh;
             }
         }
     }
@@ -285,12 +298,14 @@ mod tests {
             }
         }
         work[44 * w + 60] = 100.0;
-        work[2 * w + 55] = 100.0;
+        work[6 * w + 55] = 100.0;
         let mut separator = BodySeparator::new(w, h);
-        let before = work.clone();
+        let mut before = work.clone();
         let s = separator.keep_target(&mut work, 50.0, Target::Didymos);
-        assert_eq!((s.components, s.masked_pixels, s.kept_pixels), (3, 0, 600));
-        assert_eq!(work, before, "specks are not a body");
+        // The speck in the corner is cut by the border while the target is not: it goes.
+        before[44 * w + 60] = 0.0;
+        assert_eq!((s.components, s.masked_pixels, s.kept_pixels), (3, 1, 600));
+        assert_eq!(work, before, "an inner speck is not a body");
         // A 4 x 4 block (16 px, 2.7 % of the body) apart from it is one.
         for y in 36..40 {
             for x in 48..52 {
@@ -298,7 +313,23 @@ mod tests {
             }
         }
         let s = separator.keep_target(&mut work, 50.0, Target::Didymos);
-        assert_eq!((s.components, s.masked_pixels), (4, 16));
+        assert_eq!((s.components, s.masked_pixels), (3, 16));
         assert_eq!(work, before);
+    }
+
+    #[test]
+    fn a_sliver_at_the_border_goes_unless_the_target_reaches_the_border_too() {
+        let sliver = ((66.0, 40.0), 3.0);
+        let mut separator = BodySeparator::new(64, 48);
+        let mut work = discs(&[((24.0, 24.0), 12.0), sliver]);
+        let s = separator.keep_target(&mut work, 50.0, Target::Didymos);
+        assert!(s.masked_pixels > 0 && s.masked_pixels < 16, "{s:?}");
+        assert_eq!(work, discs(&[((24.0, 24.0), 12.0)]));
+        // A target cut by the left border keeps what lies at the right one: it may be its own.
+        let cut = [((4.0, 24.0), 12.0), sliver];
+        let mut work = discs(&cut);
+        let s = separator.keep_target(&mut work, 50.0, Target::Didymos);
+        assert_eq!(s.masked_pixels, 0);
+        assert_eq!(work, discs(&cut));
     }
 }

@@ -77,6 +77,12 @@ bitflags::bitflags! {
         /// Improved mode: a lit body apart from the target was blanked before measuring it
         /// ([`crate::bodies`]).
         const OTHER_BODY_MASKED = 1 << 10;
+        /// Improved chain: the limb fit cannot place the centre: it used less than
+        /// `min_limb_coverage` of the expected lit limb's directions (a body mostly cut by the
+        /// border, hidden or in shadow), or its RMS residual exceeds `max_limb_rms` of the radius
+        /// (a stretch of foreign edge, another body's outline or shadow, dragged it), or nothing
+        /// could size a rough limb's silhouette (its cusps or its lit area cut by the border).
+        const LIMB_INCONSISTENT = 1 << 11;
     }
 }
 
@@ -87,7 +93,8 @@ impl ClambFlags {
         .union(Self::FEW_LIT_PIXELS)
         .union(Self::LOW_PEAK)
         .union(Self::DISTORTION_FAILED)
-        .union(Self::CENTRE_OFF_LIT);
+        .union(Self::CENTRE_OFF_LIT)
+        .union(Self::LIMB_INCONSISTENT);
 }
 
 /// Everything TM 220,1 needs, plus diagnostics.
@@ -156,9 +163,16 @@ pub struct ClambQuality {
 }
 
 impl ClambReport {
-    /// True when no invalidating flag is set.
+    /// True when no invalidating flag is set. A body the border cuts is measured from the
+    /// limb inside the image when the limb fit ran (`quality` is there): then BODY_AT_BORDER
+    /// is information, and the fit's own coverage decides (LIMB_INCONSISTENT). The correlation alone,
+    /// a disc template against a cut body, is not a measurement.
     pub fn valid(&self) -> bool {
-        !self.flags.intersects(ClambFlags::INVALIDATING)
+        let mut invalidating = ClambFlags::INVALIDATING;
+        if self.quality.is_some() {
+            invalidating.remove(ClambFlags::BODY_AT_BORDER);
+        }
+        !self.flags.intersects(invalidating)
     }
 
     /// True when the centre and radius were measured on a binned image: the input was binned
@@ -498,7 +512,19 @@ impl Clamb {
                 threshold,
             ) {
                 Some((limb_estimate, limb)) => {
-                    quality = Some(self.quality(&limb, &limb_estimate, light.sun));
+                    let q = self.quality(&limb, &limb_estimate, light.sun);
+                    let radius = limb_estimate.radius * self.binning as f64;
+                    // A lit area cut by the border sizes nothing.
+                    let cut_lit_area = limb.sizing == LimbSizing::LitArea
+                        && flags.contains(ClambFlags::BODY_AT_BORDER);
+                    if q.limb_coverage < self.config.min_limb_coverage
+                        || q.limb_rms_px > self.config.max_limb_rms * radius
+                        || limb.rough_curvature
+                        || cut_lit_area
+                    {
+                        flags |= ClambFlags::LIMB_INCONSISTENT;
+                    }
+                    quality = Some(q);
                     estimate = limb_estimate;
                     pole_used = limb.pole;
                 }
@@ -1072,8 +1098,9 @@ mod tests {
         assert_eq!(ClambFlags::BODY_AT_BORDER.bits(), 0x0001);
         assert_eq!(ClambFlags::CENTRE_OFF_LIT.bits(), 0x0200);
         assert_eq!(ClambFlags::OTHER_BODY_MASKED.bits(), 0x0400);
-        assert_eq!(ClambFlags::all().bits(), 0x07ff);
-        assert_eq!(ClambFlags::INVALIDATING.bits(), 0x030b);
+        assert_eq!(ClambFlags::LIMB_INCONSISTENT.bits(), 0x0800);
+        assert_eq!(ClambFlags::all().bits(), 0x0fff);
+        assert_eq!(ClambFlags::INVALIDATING.bits(), 0x0b0b);
         let names: Vec<&str> = ClambFlags::INVALIDATING
             .iter_names()
             .map(|(name, _)| name)
@@ -1085,7 +1112,8 @@ mod tests {
                 "FEW_LIT_PIXELS",
                 "LOW_PEAK",
                 "DISTORTION_FAILED",
-                "CENTRE_OFF_LIT"
+                "CENTRE_OFF_LIT",
+                "LIMB_INCONSISTENT"
             ]
         );
         assert_eq!(

@@ -190,6 +190,12 @@ pub struct ClambConfig {
     /// Improved chain: limb directions are used when the limb's Lambert incidence (limb normal .
     /// sun) is at least this (default 0.35; the terminator side is excluded).
     pub limb_min_incidence: f64,
+    /// Improved chain: a limb fit that used less than this fraction of the expected lit limb's
+    /// directions flags `LIMB_INCONSISTENT`, which invalidates the result (default 0.3).
+    pub min_limb_coverage: f64,
+    /// Improved chain: so does a limb fit whose RMS residual exceeds this fraction of the
+    /// radius (default 0.03).
+    pub max_limb_rms: f64,
     /// The camera's geometry (default: the AFC as the paper gives it).
     pub camera: CameraConfig,
     /// Didymos' size (default [`BodyConfig::DIDYMOS`]).
@@ -226,6 +232,12 @@ impl Default for ClambConfig {
             min_peak_correlation: 0.5,
             scan_fft_size: 256,
             limb_min_incidence: 0.35,
+            // On the 1000-frame mutual-events scene (README), border cuts that leave a third of
+            // the lit limb still measure the centre within a pixel or two.
+            min_limb_coverage: 0.3,
+            // On the rough 1000-frame fly-by every fit above 3 % was more than 5 px off (20
+            // frames, 71.6 px on average); below it the rough limb's own residuals reach 2.5-3 %.
+            max_limb_rms: 0.03,
             camera: CameraConfig::default(),
             didymos: BodyConfig::DIDYMOS,
             dimorphos: BodyConfig::DIMORPHOS,
@@ -430,6 +442,15 @@ impl ClambConfig {
         )?;
         let w = self.limb_min_incidence;
         check("limb_min_incidence", w, w > 0.0 && w < 1.0, "0 < w < 1")?;
+        let r = self.max_limb_rms;
+        check("max_limb_rms", r, r > 0.0 && r <= 1.0, "0 < r <= 1")?;
+        let c = self.min_limb_coverage;
+        check(
+            "min_limb_coverage",
+            c,
+            (0.0..=1.0).contains(&c),
+            "0 <= c <= 1",
+        )?;
         for (name, floor) in [
             ("centre_sigma_floor", self.centre_sigma_floor),
             ("range_sigma_floor", self.range_sigma_floor),

@@ -112,16 +112,51 @@ fn wrong_size_bad_sun_and_cancellation_are_errors() {
 }
 
 #[test]
-fn border_and_few_lit_pixels_are_flagged_invalid() {
+fn a_body_cut_by_the_border_is_measured_from_its_limb_and_too_little_limb_is_invalid() {
     let mut clamb = Clamb::new(&config(), 400, 400).unwrap();
     let sun = Some(sun_from(60.0, 30.0));
+    // Cut on the left, lit from the right (azimuth 30 deg): the lit limb is all in the image.
     let cut = sphere(400, 30.0, 200.0, 80.0);
     let r = clamb.process(&cut, sun, &CancelToken::new()).unwrap();
     assert!(
-        !r.valid() && r.flags.contains(ClambFlags::BODY_AT_BORDER),
+        r.valid() && r.flags.contains(ClambFlags::BODY_AT_BORDER),
         "{:#06x}",
         r.flags
     );
+    assert!(
+        (r.centre_x - 30.0).abs() < 0.5 && (r.centre_y - 200.0).abs() < 0.5,
+        "{r:?}"
+    );
+    // Cut on the right, where its lit limb is. With 40 % of the lit limb's directions left
+    // (those from 42 to 99 deg of the 138 deg at incidence 0.35 or more), the fit still places
+    // the centre; with 20 % (from 68 deg) it cannot, and says so.
+    let cut = sphere(400, 340.0, 200.0, 80.0);
+    let r = clamb.process(&cut, sun, &CancelToken::new()).unwrap();
+    assert!(
+        r.valid() && r.flags.contains(ClambFlags::BODY_AT_BORDER),
+        "{:#06x}",
+        r.flags
+    );
+    assert!(
+        (r.centre_x - 340.0).abs() < 0.5 && (r.centre_y - 200.0).abs() < 0.5,
+        "{r:?}"
+    );
+    let cut = sphere(400, 370.0, 200.0, 80.0);
+    let r = clamb.process(&cut, sun, &CancelToken::new()).unwrap();
+    assert!(
+        !r.valid()
+            && r.flags.contains(ClambFlags::BODY_AT_BORDER)
+            && (r.flags.contains(ClambFlags::LIMB_INCONSISTENT)
+                || r.flags.contains(ClambFlags::LIMB_FALLBACK)),
+        "{:#06x}",
+        r.flags
+    );
+}
+
+#[test]
+fn few_lit_pixels_are_flagged_invalid() {
+    let mut clamb = Clamb::new(&config(), 400, 400).unwrap();
+    let sun = Some(sun_from(60.0, 30.0));
     let tiny = sphere(400, 200.0, 200.0, 2.5);
     match clamb.process(&tiny, sun, &CancelToken::new()) {
         Ok(r) => assert!(!r.valid() && r.flags.contains(ClambFlags::FEW_LIT_PIXELS)),

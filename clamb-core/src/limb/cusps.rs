@@ -56,7 +56,8 @@ impl CuspLocator {
     /// The cusps of the bright pixels (`> threshold`) of `img` (`w x h`) within `reach` of
     /// `(x, y)` (so that a second body farther away does not count). `(sun_x, sun_y)` is the
     /// image-plane sun direction (not necessarily unit). `None` when the sun is too close to
-    /// the line of sight for the across direction to mean anything, or too few pixels are lit.
+    /// the line of sight for the across direction to mean anything, too few pixels are lit, or
+    /// the lit region within reach touches the image border (a cusp may lie beyond it).
     #[allow(clippy::too_many_arguments)]
     pub fn locate(
         &mut self,
@@ -97,6 +98,9 @@ impl CuspLocator {
             for (px, &v) in (first..=last).zip(&img[py * w + first..=py * w + last]) {
                 let dx = px as f64 - x;
                 if v > threshold && dx * dx + dy * dy <= reach * reach {
+                    if px == 0 || py == 0 || px + 1 == w || py + 1 == h {
+                        return None;
+                    }
                     // Offsets lie in [-reach, reach] with reach < half, so the bin is in range.
                     let bin = (dx * ax + dy * ay + half).floor() as usize;
                     histogram[bin] += 1;

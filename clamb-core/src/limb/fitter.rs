@@ -191,19 +191,24 @@ impl LimbFitter {
         let start = (s.radius - s.inner).max(1.0);
         let end = s.radius + s.outer;
         let sample = |rho: f64| bilinear(img, w, h, s.x + rho * cos, s.y + rho * sin);
-        // Coarse: enter the lit body, then find where it first goes dark.
-        let mut rho = start;
-        let mut inside = false;
+        // Coarse: walk in from the outer end to the first lit sample; the dark sample just
+        // outside it is the crossing. The limb is the body's outermost lit-to-dark step: walking
+        // out from inside would stop at the first dark region within the body instead (another
+        // body's shadow or dark side in front of it, a crater's shadow near the limb). A lit
+        // sample next to the image border is no edge: the body may go on beyond it.
+        let steps = ((end - start) / COARSE_STEP) as usize;
+        let mut outer_dark = None;
         let mut crossing = None;
-        while rho <= end {
-            let v = sample(rho)?;
-            if v >= s.bright_threshold {
-                inside = true;
-            } else if inside {
-                crossing = Some(rho);
-                break;
+        for k in (0..=steps).rev() {
+            let rho = start + k as f64 * COARSE_STEP;
+            match sample(rho) {
+                None => outer_dark = None,
+                Some(v) if v >= s.bright_threshold => {
+                    crossing = outer_dark;
+                    break;
+                }
+                Some(_) => outer_dark = Some(rho),
             }
-            rho += COARSE_STEP;
         }
         let crossing = crossing?;
         // Fine: half level between the local lit and dark levels.

@@ -120,6 +120,10 @@ pub struct BodyLimb {
     pub pole: Option<Vec3>,
     /// What set the silhouette's size.
     pub sizing: LimbSizing,
+    /// The limb is too rough for its curvature to size the silhouette (RMS above
+    /// `SMOOTH_LIMB_RMS`), yet the curvature sized it: the other sizing was not possible (the
+    /// cusps cut by the image border). The size and the centre along the sun are then guesses.
+    pub rough_curvature: bool,
 }
 
 /// What sets the size of a fitted silhouette (see [`BodyLimbFitter::fit`]).
@@ -135,9 +139,15 @@ pub enum LimbSizing {
 
 impl BodyLimb {
     /// The body centre: the fit's, moved across the sun onto the cusps' midpoint when they were
-    /// found (the ellipse's across-sun centre is its weak coordinate; the cusps fix it).
+    /// found (the ellipse's across-sun centre is its weak coordinate; the cusps fix it), except
+    /// for the known pole's silhouette fitted to a smooth limb by its own curvature: that fit
+    /// places the centre across the sun from both ends of the lit limb, better than the cusps'
+    /// tapered tips, and a cusp cut by the border or touched by the other body cannot move it.
     pub fn centre(&self) -> (f64, f64) {
         let (mut x, mut y) = (self.fit.x, self.fit.y);
+        if self.pole.is_some() && self.sizing == LimbSizing::Curvature {
+            return (x, y);
+        }
         if let Some(c) = self.cusps {
             let (dx, dy) = c.shift_from(x, y);
             x += dx;
@@ -213,6 +223,7 @@ impl BodyLimbFitter {
                 cusps: None,
                 pole: None,
                 sizing: LimbSizing::Curvature,
+                rough_curvature: false,
             });
         }
         let outline = pole.map(|p| Outline::of_spheroid(p, self.polar_ratio));
@@ -238,6 +249,7 @@ impl BodyLimbFitter {
                 cusps,
                 pole,
                 sizing: LimbSizing::Curvature,
+                rough_curvature: false,
             });
         }
         let sized = match outline {
@@ -262,12 +274,14 @@ impl BodyLimbFitter {
                     cusps,
                     pole,
                     sizing,
+                    rough_curvature: false,
                 },
                 None => BodyLimb {
                     fit,
                     cusps,
                     pole,
                     sizing: LimbSizing::Curvature,
+                    rough_curvature: true,
                 },
             },
         )

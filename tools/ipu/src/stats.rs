@@ -13,7 +13,7 @@
 use serde::{Deserialize, Deserializer, Serialize};
 
 /// A number, or NaN for null (serde_json writes NaN as null).
-fn nan_from_null<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+pub(crate) fn nan_from_null<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
     Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::NAN))
 }
 

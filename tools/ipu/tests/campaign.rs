@@ -3,6 +3,7 @@
 
 use ipu_scene::camera::Camera;
 use ipu_scene::scenario::{FlybyConfig, Trajectory};
+use ipu_scene::situation::Situation;
 use ipu_scene::{SceneConfig, SceneGenerator};
 use ipu_tools::campaign::records::{from_csv, merge, to_csv};
 use ipu_tools::campaign::{
@@ -21,6 +22,14 @@ fn record(index: usize, d: [f64; 2], dr: f64, drange: f64, validity: u16, az: f6
         // 2 m per pixel at the target.
         focal_px: 5_000.0,
         dimorphos_in_view: index.is_multiple_of(2),
+        // Frames 0, 1 and 4 apart, 2 and 3 with Dimorphos in front; the odd ones with 40 % of
+        // the lit limb clear, the even ones with all of it.
+        situation: Some(if (2..=3).contains(&index) {
+            Situation::OtherInFront
+        } else {
+            Situation::Apart
+        }),
+        lit_limb_clear: Some(if index % 2 == 1 { 0.4 } else { 1.0 }),
         estimate: Some(Estimate {
             centre_px: [500.0 + d[0], 400.0 + d[1]],
             radius_px: Some(200.0 + dr),
@@ -102,6 +111,37 @@ fn metrics_match_hand_computation() {
     );
     assert!(
         tables.contains("| x | 2.50 / 5.00 | 1.29 / 2.58 |"),
+        "{tables}"
+    );
+}
+
+#[test]
+fn situations_are_scored_apart_by_hand() {
+    let m = Metrics::compute("hand", &hand_made(0.0));
+    let t = &m.situations;
+    let apart = &t.by_situation["apart"];
+    // Frames 0, 1 and the failed 4; only 0 is valid. Clear: 0 and 4.
+    assert_eq!((apart.frames, apart.valid, apart.clear_frames), (3, 1, 2));
+    assert!(close(apart.availability, 1.0 / 3.0) && close(apart.clear_availability, 0.5));
+    assert!(close(apart.valid_centre_px.mean_abs, 1.0));
+    assert!(close(apart.valid_radius_px.mean_abs, 5.0));
+    assert!(close(apart.valid_range_relative_mean_percent, 1.0));
+    let front = &t.by_situation["other-in-front"];
+    // Frames 2 (valid, clear) and 3.
+    assert_eq!((front.frames, front.valid, front.clear_frames), (2, 1, 1));
+    assert!(close(front.availability, 0.5) && close(front.clear_availability, 1.0));
+    assert!(close(front.valid_centre_px.mean_abs, 8f64.sqrt()));
+    assert!(close(front.valid_range_relative_mean_percent, 3.0));
+    assert_eq!(t.by_situation.len(), 2);
+    assert_eq!((t.all.frames, t.all.valid, t.all.clear_frames), (5, 2, 3));
+    assert!(close(t.all.clear_availability, 2.0 / 3.0));
+    let tables = m.tables();
+    assert!(
+        tables.contains("| other-in-front | 2 | 50.0 | 1 | 100.0 | 0 | 2.83 / 2.83 |"),
+        "{tables}"
+    );
+    assert!(
+        tables.contains("| all | 5 | 40.0 | 3 | 66.7 | 0 |"),
         "{tables}"
     );
 }
@@ -259,6 +299,7 @@ fn sharded_campaign_merges_into_the_single_run() {
         "fig9_centre_x.png",
         "fig10_centre_y.png",
         "fig12_radius.png",
+        "fig13_error_by_situation.png",
         "fig11_first_frame.png",
     ] {
         let bytes = std::fs::read(out.join(name)).unwrap();

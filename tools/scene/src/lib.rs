@@ -15,6 +15,7 @@ pub mod render;
 pub mod scenario;
 pub mod sensor;
 pub mod shape;
+pub mod situation;
 
 use std::path::PathBuf;
 
@@ -29,6 +30,7 @@ use render::{PlacedBody, RenderSettings, Renderer};
 use scenario::{FlybyConfig, FrameGeometry, SystemConfig, Trajectory};
 use sensor::{Calibration, SensorConfig};
 use shape::ShapeConfig;
+use situation::{Ellipsoid, Situation};
 
 #[derive(Debug, Error)]
 pub enum SceneError {
@@ -121,6 +123,14 @@ pub struct BodyTruth {
     pub in_view: bool,
     /// Pixels where the body is the nearest surface (sub-sample counts / s^2).
     pub visible_px: f64,
+    /// The body's situation beside the other one ([`situation`]; `None` in truth files written
+    /// before it existed).
+    #[serde(default)]
+    pub situation: Option<Situation>,
+    /// The fraction of its lit limb in the image, not hidden by the other body and not in its
+    /// shadow.
+    #[serde(default)]
+    pub lit_limb_clear: Option<f64>,
 }
 
 /// The truth of one frame (one JSON line of `truth.jsonl`).
@@ -169,6 +179,9 @@ pub struct SceneGenerator {
     dimorphos: Mesh,
     didymos_radius: f64,
     dimorphos_radius: f64,
+    /// The bodies' bounding-box ellipsoids' semi-axes, m (for the situation labels).
+    didymos_semi_axes: [f64; 3],
+    dimorphos_semi_axes: [f64; 3],
     geometries: Vec<FrameGeometry>,
     calibration: Calibration,
     renderer: Renderer,
@@ -232,6 +245,8 @@ impl SceneGenerator {
             Calibration::draw(&config.sensor, config.camera.width, config.camera.height);
         let renderer = Renderer::new(config.camera, config.render.clone());
         Ok(Self {
+            didymos_semi_axes: Ellipsoid::semi_axes_for(didymos.extents(), didymos_radius),
+            dimorphos_semi_axes: Ellipsoid::semi_axes_for(dimorphos.extents(), dimorphos_radius),
             config,
             didymos,
             dimorphos,
@@ -303,9 +318,35 @@ impl SceneGenerator {
                 phase_deg: sun.dot(to_camera).clamp(-1.0, 1.0).acos().to_degrees(),
                 in_view,
                 visible_px,
+                situation: None,
+                lit_limb_clear: None,
             }
         };
         let t = g.time_s;
+        let sys = &self.config.system;
+        let ellipsoid = |position: Vec3, attitude: Mat3, semi_axes| Ellipsoid {
+            centre: to_cam.apply(position - g.camera_position),
+            rotation: to_cam.mul(&attitude),
+            semi_axes,
+        };
+        let didymos_shape = ellipsoid(
+            Vec3::default(),
+            sys.didymos_attitude(t),
+            self.didymos_semi_axes,
+        );
+        let dimorphos_shape = ellipsoid(
+            sys.dimorphos_position(t),
+            sys.dimorphos_attitude(t),
+            self.dimorphos_semi_axes,
+        );
+        let labelled = |truth: BodyTruth, body: &Ellipsoid, other: &Ellipsoid| {
+            let s = situation::describe(body, other, sun, cam);
+            BodyTruth {
+                situation: Some(s.situation),
+                lit_limb_clear: Some(s.lit_limb_clear),
+                ..truth
+            }
+        };
         FrameTruth {
             index: g.index,
             image: String::new(),
@@ -319,11 +360,15 @@ impl SceneGenerator {
             ],
             camera_attitude: g.attitude.to_quaternion(),
             focal_px: cam.focal_px,
-            didymos: body(Vec3::default(), self.didymos_radius, 0),
-            dimorphos: body(
-                self.config.system.dimorphos_position(t),
-                self.dimorphos_radius,
-                1,
+            didymos: labelled(
+                body(Vec3::default(), self.didymos_radius, 0),
+                &didymos_shape,
+                &dimorphos_shape,
+            ),
+            dimorphos: labelled(
+                body(sys.dimorphos_position(t), self.dimorphos_radius, 1),
+                &dimorphos_shape,
+                &didymos_shape,
             ),
         }
     }

@@ -1,6 +1,7 @@
 //! The Didymos system's motion and the observation geometries: the paper's close fly-by (section 6:
 //! range about 20 km down to 8.5 km, phase 90 deg down to about 70 deg, first frame off-centre), a
-//! 30 km hover (early characterisation phase) and a seeded Monte Carlo draw.
+//! 30 km hover (early characterisation phase), Dimorphos' mutual events seen from a station near
+//! its orbit plane, and a seeded Monte Carlo draw.
 //!
 //! Frames: the inertial system frame has its origin at Didymos' centre of mass (the barycentre's
 //! 11 m offset is neglected), z along Didymos' spin pole, which is also the pole of Dimorphos'
@@ -153,6 +154,47 @@ impl Default for HoverConfig {
     }
 }
 
+/// Dimorphos around its orbit seen from a station near the orbit plane: apart, beside Didymos'
+/// limb, crossing in front of it (its shadow on Didymos near the eclipses), behind it; and a share
+/// of the frames pointed so that Didymos is cut by the image border. The frames are spread evenly
+/// in time over `orbits` orbits while the viewing plane's tilt sweeps from the first to the second
+/// value: near zero tilt Dimorphos crosses Didymos' middle, at larger tilts it grazes the limb or
+/// passes beside it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MutualEventsConfig {
+    pub frames: usize,
+    pub range_km: f64,
+    pub phase_deg: f64,
+    pub view_tilt_deg: [f64; 2],
+    /// Dimorphos orbits covered by the run.
+    pub orbits: f64,
+    pub sun_azimuth_deg: f64,
+    /// Pointing jitter, px RMS per axis.
+    pub jitter_px: f64,
+    /// Fraction of the frames (drawn at random) pointed near an image edge.
+    pub border_fraction: f64,
+    /// On those frames, the distance of Didymos' centre inside a random edge, px (uniform over
+    /// this interval; negative: beyond the edge), at a random place along the middle 60 % of it.
+    pub border_centre_from_edge_px: [f64; 2],
+}
+
+impl Default for MutualEventsConfig {
+    fn default() -> Self {
+        Self {
+            frames: 600,
+            range_km: 22.0,
+            phase_deg: 50.0,
+            view_tilt_deg: [-18.0, 18.0],
+            orbits: 3.0,
+            sun_azimuth_deg: 30.0,
+            jitter_px: 3.0,
+            border_fraction: 0.15,
+            border_centre_from_edge_px: [-40.0, 160.0],
+        }
+    }
+}
+
 /// Independent random frames: geometry, illumination and camera errors drawn per frame.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -189,6 +231,7 @@ impl Default for MonteCarloConfig {
 pub enum Trajectory {
     Flyby(FlybyConfig),
     Hover(HoverConfig),
+    MutualEvents(MutualEventsConfig),
     MonteCarlo(MonteCarloConfig),
 }
 
@@ -203,6 +246,15 @@ pub struct FrameGeometry {
     pub attitude: Mat3,
     /// The true camera of this frame (the nominal one unless Monte Carlo perturbs it).
     pub camera: Camera,
+}
+
+/// A zero-mean Gaussian draw of `sigma` (zero when `sigma` is zero).
+fn normal(rng: &mut ChaCha8Rng, sigma: f64) -> f64 {
+    if sigma > 0.0 {
+        Normal::new(0.0, sigma).expect("positive sigma").sample(rng)
+    } else {
+        0.0
+    }
 }
 
 /// Builds the attitude looking from `position` at the origin with the Sun at `sun_azimuth` in the
@@ -247,7 +299,18 @@ impl Trajectory {
         match self {
             Trajectory::Flyby(c) => c.frames,
             Trajectory::Hover(c) => c.frames,
+            Trajectory::MutualEvents(c) => c.frames,
             Trajectory::MonteCarlo(c) => c.frames,
+        }
+    }
+
+    /// The number of frames, for a caller that overrides the scenario's.
+    pub fn frames_mut(&mut self) -> &mut usize {
+        match self {
+            Trajectory::Flyby(c) => &mut c.frames,
+            Trajectory::Hover(c) => &mut c.frames,
+            Trajectory::MutualEvents(c) => &mut c.frames,
+            Trajectory::MonteCarlo(c) => &mut c.frames,
         }
     }
 
@@ -279,6 +342,25 @@ impl Trajectory {
                     return bad("hover range > 1 km, phase in 0..=170 deg");
                 }
             }
+            Trajectory::MutualEvents(c) => {
+                let ok = ok_range(c.range_km)
+                    && ok_phase(c.phase_deg)
+                    && c.view_tilt_deg.iter().all(|t| (-80.0..=80.0).contains(t))
+                    && c.orbits.is_finite()
+                    && c.orbits > 0.0
+                    && c.sun_azimuth_deg.is_finite()
+                    && ok_step(c.jitter_px)
+                    && (0.0..=1.0).contains(&c.border_fraction)
+                    && c.border_centre_from_edge_px[0] <= c.border_centre_from_edge_px[1]
+                    && c.border_centre_from_edge_px.iter().all(|d| d.is_finite());
+                if !ok {
+                    return bad(
+                        "mutual events: range > 1 km, phase in 0..=170 deg, tilts in \
+                                -80..=80 deg, positive orbits, border fraction in 0..=1, an \
+                                ordered border interval",
+                    );
+                }
+            }
             Trajectory::MonteCarlo(c) => {
                 if !c.range_km.iter().all(|&r| ok_range(r))
                     || c.range_km[0] > c.range_km[1]
@@ -308,15 +390,6 @@ impl Trajectory {
         system.validate()?;
         let sun = system.sun();
         let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x5eed_f0e0_e7e7);
-        let mut gauss = |sigma: f64| {
-            if sigma > 0.0 {
-                Normal::new(0.0, sigma)
-                    .expect("positive sigma")
-                    .sample(&mut rng)
-            } else {
-                0.0
-            }
-        };
         let n = self.frames();
         let mut frames = Vec::with_capacity(n);
         match self {
@@ -335,7 +408,7 @@ impl Trajectory {
                     let offset = if i == 0 {
                         c.initial_offset_px
                     } else {
-                        [gauss(c.jitter_px), gauss(c.jitter_px)]
+                        [normal(&mut rng, c.jitter_px), normal(&mut rng, c.jitter_px)]
                     };
                     frames.push(FrameGeometry {
                         index: i,
@@ -357,10 +430,51 @@ impl Trajectory {
                     view_direction(sun, c.phase_deg.to_radians(), c.view_tilt_deg.to_radians())
                         .scale(c.range_km * 1e3);
                 for i in 0..n {
-                    let offset = [gauss(c.jitter_px), gauss(c.jitter_px)];
+                    let offset = [normal(&mut rng, c.jitter_px), normal(&mut rng, c.jitter_px)];
                     frames.push(FrameGeometry {
                         index: i,
                         time_s: i as f64 * c.interval_s,
+                        camera_position: position,
+                        attitude: pointing(
+                            position,
+                            sun,
+                            c.sun_azimuth_deg.to_radians(),
+                            offset,
+                            camera.focal_px,
+                        ),
+                        camera: *camera,
+                    });
+                }
+            }
+            Trajectory::MutualEvents(c) => {
+                let step = c.orbits * system.orbit_period_h * 3600.0 / n as f64;
+                let (w, h) = (camera.width as f64, camera.height as f64);
+                for i in 0..n {
+                    let u = if n > 1 {
+                        i as f64 / (n - 1) as f64
+                    } else {
+                        0.0
+                    };
+                    let tilt = c.view_tilt_deg[0] + u * (c.view_tilt_deg[1] - c.view_tilt_deg[0]);
+                    let position = view_direction(sun, c.phase_deg.to_radians(), tilt.to_radians())
+                        .scale(c.range_km * 1e3);
+                    let mut offset = [normal(&mut rng, c.jitter_px), normal(&mut rng, c.jitter_px)];
+                    if rng.gen_bool(c.border_fraction) {
+                        let [lo, hi] = c.border_centre_from_edge_px;
+                        let inside = if lo < hi { rng.gen_range(lo..=hi) } else { lo };
+                        let along = rng.gen_range(0.2..=0.8);
+                        // Pixel position of the centre, then its offset from the principal point.
+                        let centre = match rng.gen_range(0..4) {
+                            0 => [inside - 0.5, along * h],
+                            1 => [w - 0.5 - inside, along * h],
+                            2 => [along * w, inside - 0.5],
+                            _ => [along * w, h - 0.5 - inside],
+                        };
+                        offset = [centre[0] - camera.cx, centre[1] - camera.cy];
+                    }
+                    frames.push(FrameGeometry {
+                        index: i,
+                        time_s: i as f64 * step,
                         camera_position: position,
                         attitude: pointing(
                             position,
@@ -384,13 +498,6 @@ impl Trajectory {
                     let azimuth = rng.gen_range(0.0..std::f64::consts::TAU);
                     let time = rng.gen_range(0.0..period);
                     let position = view_direction(sun, phase, tilt).scale(range);
-                    let normal = |rng: &mut ChaCha8Rng, sigma: f64| {
-                        if sigma > 0.0 {
-                            Normal::new(0.0, sigma).expect("positive sigma").sample(rng)
-                        } else {
-                            0.0
-                        }
-                    };
                     let offset = [
                         normal(&mut rng, c.pointing_sigma_px),
                         normal(&mut rng, c.pointing_sigma_px),

@@ -96,6 +96,18 @@ impl ShapeConfig {
         }
     }
 
+    /// The same body without roughness, ridge, craters or boulders: the smooth ellipsoid of its
+    /// extents' proportions and its volume-equivalent radius.
+    pub fn smoothed(&self) -> Self {
+        Self {
+            grs_sigma: 0.0,
+            ridge_height: 0.0,
+            craters: 0,
+            boulders: 0,
+            ..self.clone()
+        }
+    }
+
     /// A smooth sphere of `radius_m` (for analytic checks).
     pub fn sphere(radius_m: f64) -> Self {
         let d = 2.0 * radius_m;

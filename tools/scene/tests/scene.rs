@@ -8,9 +8,12 @@ use ipu_scene::camera::{BrownConrady, Camera};
 use ipu_scene::frame::Mat3;
 use ipu_scene::photometry::Reflectance;
 use ipu_scene::render::{PlacedBody, RenderSettings, Renderer};
-use ipu_scene::scenario::{FlybyConfig, HoverConfig, MonteCarloConfig, Trajectory};
+use ipu_scene::scenario::{
+    FlybyConfig, HoverConfig, MonteCarloConfig, MutualEventsConfig, Trajectory,
+};
 use ipu_scene::sensor::SensorConfig;
 use ipu_scene::shape::ShapeConfig;
+use ipu_scene::situation::Situation;
 use ipu_scene::{BodyConfig, FrameTruth, SceneConfig, SceneGenerator, ShapeSource};
 
 const R: f64 = 382.5;
@@ -347,6 +350,85 @@ fn hover_and_monte_carlo_geometries() {
         let t = mc.truth(i).unwrap();
         assert!((9.5e3..=30e3).contains(&t.didymos.range_m));
         assert!((20.0 - 1e-6..=100.0 + 1e-6).contains(&t.didymos.phase_deg));
+    }
+}
+
+#[test]
+fn mutual_events_show_every_situation_and_the_renders_agree_with_the_labels() {
+    let mut config = SceneConfig {
+        trajectory: Trajectory::MutualEvents(MutualEventsConfig::default()),
+        ..SceneConfig::default()
+    };
+    for body in [&mut config.didymos, &mut config.dimorphos] {
+        if let ShapeSource::Procedural(shape) = &mut body.shape {
+            *shape = shape.smoothed();
+        }
+    }
+    let scene = SceneGenerator::new(config).unwrap();
+    let truths: Vec<FrameTruth> = (0..scene.frame_count())
+        .map(|i| scene.truth(i).unwrap())
+        .collect();
+    let frames_of = |s: Situation| -> Vec<usize> {
+        truths
+            .iter()
+            .filter(|t| t.didymos.situation == Some(s))
+            .map(|t| t.index)
+            .collect()
+    };
+    // Every situation is sampled by a few frames (Dimorphos' widest elongation, 574 px, is just
+    // beyond the image's half width: it is out of view on only a few).
+    for s in Situation::ALL
+        .into_iter()
+        .filter(|&s| s != Situation::Alone)
+    {
+        assert!(frames_of(s).len() >= 10, "{s:?}: {:?}", frames_of(s));
+    }
+    // Crossing in front hides part of the lit limb on some frames; behind never does.
+    assert!(
+        frames_of(Situation::OtherInFront)
+            .iter()
+            .any(|&i| { truths[i].didymos.lit_limb_clear.unwrap() < 0.95 })
+    );
+    let inside = |t: &ipu_scene::BodyTruth| {
+        t.centre_px
+            .iter()
+            .all(|&c| c - 1.2 * t.radius_px > 0.0 && c + 1.2 * t.radius_px < 1019.0)
+    };
+    for i in frames_of(Situation::OtherBehind) {
+        let t = &truths[i].didymos;
+        assert!(
+            !inside(t) || t.lit_limb_clear.unwrap() > 0.999,
+            "{i}: {t:?}"
+        );
+        // Seen from Dimorphos, Didymos is in front.
+        assert_eq!(truths[i].dimorphos.situation, Some(Situation::OtherInFront));
+    }
+    // The renderer, which shares nothing with the labels, agrees: no Dimorphos pixel when it is
+    // out of view, some when it is beside; fewer Didymos pixels when the border cuts it.
+    let median = |v: Vec<usize>| v[v.len() / 2];
+    let alone = scene.render(frames_of(Situation::Alone)[0]).unwrap();
+    assert_eq!(alone.truth.dimorphos.visible_px, 0.0);
+    let beside = scene.render(median(frames_of(Situation::Beside))).unwrap();
+    assert!(beside.truth.dimorphos.visible_px > 1000.0);
+    // A border frame whose lit limb is cut by a tenth or more shows fewer Didymos pixels than the
+    // nearest frame with Didymos whole and apart (seen at nearly the same tilt, so the same
+    // outline).
+    let apart = frames_of(Situation::Apart);
+    let cut_frames: Vec<usize> = frames_of(Situation::AtBorder)
+        .into_iter()
+        .filter(|&i| truths[i].didymos.lit_limb_clear.unwrap() < 0.9)
+        .collect();
+    assert!(cut_frames.len() >= 5, "{cut_frames:?}");
+    for &i in cut_frames.iter().step_by(cut_frames.len() / 5) {
+        let whole = *apart.iter().min_by_key(|&&k| k.abs_diff(i)).unwrap();
+        let (cut, whole) = (scene.render(i).unwrap(), scene.render(whole).unwrap());
+        assert!(
+            cut.truth.didymos.visible_px < 0.98 * whole.truth.didymos.visible_px,
+            "frame {i}: {} against {} in frame {}",
+            cut.truth.didymos.visible_px,
+            whole.truth.didymos.visible_px,
+            whole.truth.index
+        );
     }
 }
 

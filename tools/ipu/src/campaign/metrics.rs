@@ -14,7 +14,8 @@ use serde::{Deserialize, Serialize};
 use pus::tm::Validity;
 
 use super::FrameRecord;
-use crate::stats::{ErrorStats, along_across_sun};
+use crate::stats::{ErrorStats, along_across_sun, nan_from_null};
+use ipu_scene::situation::Situation;
 
 /// A table figure with `decimals`, or "n/a" for a series without values (NaN).
 fn num(v: f64, decimals: usize) -> String {
@@ -23,6 +24,11 @@ fn num(v: f64, decimals: usize) -> String {
     } else {
         "n/a".into()
     }
+}
+
+/// Fractions within 1, 2, 3 sigma as "a / b / c" percent, or "n/a".
+fn percents(f: Option<[f64; 3]>) -> String {
+    f.map_or("n/a".into(), |f| f.map(|v| num(100.0 * v, 1)).join(" / "))
 }
 
 /// A signed table figure with two decimals, or "n/a".
@@ -46,12 +52,14 @@ pub struct PxM {
 pub struct RangeStats {
     pub m: ErrorStats,
     /// Mean of |e| / true range, percent.
+    #[serde(deserialize_with = "nan_from_null")]
     pub relative_mean_percent: f64,
 }
 
 /// Run time per frame.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
 pub struct TimeStats {
+    #[serde(deserialize_with = "nan_from_null")]
     pub mean_s: f64,
     pub max_s: f64,
 }
@@ -111,6 +119,152 @@ impl SigmaCalibration {
     }
 }
 
+/// A frame whose lit limb is at least this clear (in the image, unhidden, unshadowed) should get
+/// a valid result: the bar availability is measured against (issue 13).
+pub const MOSTLY_CLEAR_LIMB: f64 = 0.5;
+
+/// One estimate judged against its truth.
+struct Judged {
+    /// Distance of the centre from the truth, px.
+    distance: f64,
+    valid: bool,
+    radius_error_px: Option<f64>,
+    range_relative_percent: Option<f64>,
+    /// `|dx| / sigma_x`, `|dy| / sigma_y`, `|range error| / sigma_range`, and the mean centre
+    /// sigma, for a valid result that carries an uncertainty.
+    centre_z: Option<[f64; 2]>,
+    range_z: Option<f64>,
+    centre_sigma_px: Option<f64>,
+}
+
+impl Judged {
+    fn of(r: &FrameRecord) -> Option<Self> {
+        let e = r.estimate.as_ref()?;
+        let (dx, dy) = (
+            e.centre_px[0] - r.true_centre_px[0],
+            e.centre_px[1] - r.true_centre_px[1],
+        );
+        let valid = Validity::from_bits_retain(e.validity).contains(Validity::CENTRE_VALID);
+        let range_error = e.range_m.map(|range| range - r.true_range_m);
+        let u = e.uncertainty.filter(|_| valid);
+        Some(Self {
+            distance: dx.hypot(dy),
+            valid,
+            radius_error_px: e.radius_px.map(|radius| radius - r.true_radius_px),
+            range_relative_percent: range_error.map(|d| 100.0 * d.abs() / r.true_range_m),
+            centre_z: u.map(|u| {
+                [
+                    dx.abs() / u.centre_sigma_px[0],
+                    dy.abs() / u.centre_sigma_px[1],
+                ]
+            }),
+            range_z: u.and_then(|u| range_error.map(|d| d.abs() / u.range_sigma_m)),
+            centre_sigma_px: u.map(|u| 0.5 * (u.centre_sigma_px[0] + u.centre_sigma_px[1])),
+        })
+    }
+}
+
+/// The mean of `v`, NaN when empty.
+fn mean(v: &[f64]) -> f64 {
+    if v.is_empty() {
+        f64::NAN
+    } else {
+        v.iter().sum::<f64>() / v.len() as f64
+    }
+}
+
+/// How an algorithm fares on the frames of one situation (or all of them): availability, the
+/// valid results' accuracy, the valid results that are wrong, and the uncertainty's calibration.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+pub struct SituationScore {
+    pub frames: usize,
+    /// Frames flagged CENTRE_VALID, and their share of `frames`.
+    pub valid: usize,
+    pub availability: f64,
+    /// Frames with at least [`MOSTLY_CLEAR_LIMB`] of the lit limb clear, and the share of them
+    /// flagged valid (NaN / null when there is none).
+    pub clear_frames: usize,
+    #[serde(deserialize_with = "nan_from_null")]
+    pub clear_availability: f64,
+    /// Valid results more than [`WRONG_CENTRE_PX`] off.
+    pub valid_but_wrong: usize,
+    /// Over the valid results: centre distance, radius error, mean relative range error.
+    pub valid_centre_px: ErrorStats,
+    pub valid_radius_px: ErrorStats,
+    #[serde(deserialize_with = "nan_from_null")]
+    pub valid_range_relative_mean_percent: f64,
+    pub sigma_calibration: SigmaCalibration,
+}
+
+impl SituationScore {
+    fn of<'a>(records: impl IntoIterator<Item = &'a FrameRecord>) -> Self {
+        let (mut frames, mut clear_frames, mut clear_valid) = (0, 0, 0);
+        let (mut distance, mut radius, mut range) = (Vec::new(), Vec::new(), Vec::new());
+        let (mut centre_z, mut range_z, mut sigmas) = (Vec::new(), Vec::new(), Vec::new());
+        let mut valid_but_wrong = 0;
+        for r in records {
+            frames += 1;
+            let judged = Judged::of(r);
+            let valid = judged.as_ref().is_some_and(|j| j.valid);
+            if r.lit_limb_clear.is_some_and(|c| c >= MOSTLY_CLEAR_LIMB) {
+                clear_frames += 1;
+                clear_valid += usize::from(valid);
+            }
+            let Some(j) = judged.filter(|j| j.valid) else {
+                continue;
+            };
+            distance.push(j.distance);
+            valid_but_wrong += usize::from(j.distance > WRONG_CENTRE_PX);
+            radius.extend(j.radius_error_px);
+            range.extend(j.range_relative_percent);
+            centre_z.extend(j.centre_z.into_iter().flatten());
+            range_z.extend(j.range_z);
+            sigmas.extend(j.centre_sigma_px);
+        }
+        Self {
+            frames,
+            valid: distance.len(),
+            availability: distance.len() as f64 / frames.max(1) as f64,
+            clear_frames,
+            clear_availability: if clear_frames == 0 {
+                f64::NAN
+            } else {
+                clear_valid as f64 / clear_frames as f64
+            },
+            valid_but_wrong,
+            valid_centre_px: ErrorStats::of(&distance),
+            valid_radius_px: ErrorStats::of(&radius),
+            valid_range_relative_mean_percent: mean(&range),
+            sigma_calibration: SigmaCalibration::of(&centre_z, &range_z, &mut sigmas),
+        }
+    }
+}
+
+/// The scores over all frames and per situation (by [`Situation::name`]; frames from truth
+/// without labels under "unlabelled").
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+pub struct SituationTable {
+    pub all: SituationScore,
+    pub by_situation: BTreeMap<String, SituationScore>,
+}
+
+impl SituationTable {
+    fn of(records: &[FrameRecord]) -> Self {
+        let mut groups: BTreeMap<String, Vec<&FrameRecord>> = BTreeMap::new();
+        for r in records {
+            let name = r.situation.map_or("unlabelled", Situation::name);
+            groups.entry(name.to_string()).or_default().push(r);
+        }
+        Self {
+            all: SituationScore::of(records),
+            by_situation: groups
+                .into_iter()
+                .map(|(name, group)| (name, SituationScore::of(group)))
+                .collect(),
+        }
+    }
+}
+
 /// The centre error (distance, px) of every estimate, split by whether Dimorphos is in view.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
 pub struct DimorphosSplit {
@@ -136,6 +290,9 @@ pub struct Metrics {
     pub sigma_calibration: SigmaCalibration,
     /// The centre error with and without Dimorphos in view.
     pub centre_by_dimorphos: DimorphosSplit,
+    /// Availability, accuracy, wrong valid results and calibration per situation.
+    #[serde(default)]
+    pub situations: SituationTable,
     /// Table 1.
     pub range: RangeStats,
     /// Table 2.
@@ -168,11 +325,7 @@ impl Metrics {
         let mut radius = Vec::new();
         let mut coarse = Vec::new();
         let mut validity_counts = BTreeMap::new();
-        let mut valid_distance = Vec::new();
-        let mut valid_but_wrong = 0;
-        let mut invalid_but_right = 0;
         let (mut with_dimorphos, mut without_dimorphos) = (Vec::new(), Vec::new());
-        let (mut centre_z, mut range_z, mut sigmas) = (Vec::new(), Vec::new(), Vec::new());
         for r in &ok {
             let e = r.estimate.as_ref().expect("filtered");
             let (dx, dy) = (
@@ -200,38 +353,23 @@ impl Metrics {
             if let Some(coarse_px) = e.coarse_radius_px {
                 coarse.push(coarse_px - r.true_radius_px);
             }
-            let validity = Validity::from_bits_retain(e.validity);
-            for name in validity.names() {
+            for name in Validity::from_bits_retain(e.validity).names() {
                 *validity_counts.entry(name.to_string()).or_insert(0) += 1;
             }
-            let distance = dx.hypot(dy);
-            let valid = validity.contains(Validity::CENTRE_VALID);
-            if let (true, Some(u)) = (valid, e.uncertainty) {
-                centre_z.push(dx.abs() / u.centre_sigma_px[0]);
-                centre_z.push(dy.abs() / u.centre_sigma_px[1]);
-                sigmas.push(0.5 * (u.centre_sigma_px[0] + u.centre_sigma_px[1]));
-                if let Some(range_m) = e.range_m {
-                    range_z.push((range_m - r.true_range_m).abs() / u.range_sigma_m);
-                }
-            }
-            if valid {
-                valid_distance.push(distance);
-                valid_but_wrong += usize::from(distance > WRONG_CENTRE_PX);
-            } else {
-                invalid_but_right += usize::from(distance <= WRONG_CENTRE_PX);
-            }
             if r.dimorphos_in_view {
-                with_dimorphos.push(distance);
+                with_dimorphos.push(dx.hypot(dy));
             } else {
-                without_dimorphos.push(distance);
+                without_dimorphos.push(dx.hypot(dy));
             }
         }
+        let situations = SituationTable::of(records);
+        let all = &situations.all;
+        let invalid_but_right = ok
+            .iter()
+            .filter_map(|r| Judged::of(r))
+            .filter(|j| !j.valid && j.distance <= WRONG_CENTRE_PX)
+            .count();
         let times: Vec<f64> = records.iter().map(|r| r.elapsed_s).collect();
-        let relative_mean_percent = if range_rel.is_empty() {
-            f64::NAN
-        } else {
-            range_rel.iter().sum::<f64>() / range_rel.len() as f64
-        };
         Self {
             algorithm: algorithm.to_string(),
             frames: records.len(),
@@ -239,20 +377,21 @@ impl Metrics {
             failed: records.len() - ok.len(),
             validity_counts,
             validity: ValidityScore {
-                valid: valid_distance.len(),
-                availability: valid_distance.len() as f64 / records.len().max(1) as f64,
-                valid_but_wrong,
+                valid: all.valid,
+                availability: all.availability,
+                valid_but_wrong: all.valid_but_wrong,
                 invalid_but_right,
-                valid_centre_px: ErrorStats::of(&valid_distance),
+                valid_centre_px: all.valid_centre_px,
             },
-            sigma_calibration: SigmaCalibration::of(&centre_z, &range_z, &mut sigmas),
+            sigma_calibration: all.sigma_calibration,
             centre_by_dimorphos: DimorphosSplit {
                 in_view: ErrorStats::of(&with_dimorphos),
                 not_in_view: ErrorStats::of(&without_dimorphos),
             },
+            situations,
             range: RangeStats {
                 m: ErrorStats::of(&range),
-                relative_mean_percent,
+                relative_mean_percent: mean(&range_rel),
             },
             centre_x: PxM {
                 px: ErrorStats::of(&ex),
@@ -273,13 +412,39 @@ impl Metrics {
             radius_px: ErrorStats::of(&radius),
             coarse_radius_px: ErrorStats::of(&coarse),
             time: TimeStats {
-                mean_s: if times.is_empty() {
-                    f64::NAN
-                } else {
-                    times.iter().sum::<f64>() / times.len() as f64
-                },
+                mean_s: mean(&times),
                 max_s: times.iter().copied().fold(0.0, f64::max),
             },
+        }
+    }
+
+    /// The per-situation table (issue 13's split), in [`Situation::ALL`]'s order, then "all".
+    fn situation_table(&self, s: &mut String) {
+        s.push_str(&format!(
+            "Table 4: by situation of Didymos beside Dimorphos (valid: flagged CENTRE_VALID; clear: at least {:.0} % of the lit limb in the image, unhidden and unshadowed)\n",
+            100.0 * MOSTLY_CLEAR_LIMB
+        ));
+        s.push_str("| situation | frames | available [%] | clear frames | available when clear [%] | valid > 5 px off | valid centre error mean / max [px] | valid radius error mean [px] | valid range error mean [%] | centre within 1 / 2 / 3 sigma [%] |\n");
+        s.push_str("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
+        let named = Situation::ALL
+            .iter()
+            .map(|s| s.name())
+            .chain(["unlabelled"])
+            .filter_map(|name| Some((name, self.situations.by_situation.get(name)?)));
+        for (name, score) in named.chain([("all", &self.situations.all)]) {
+            let within = percents(score.sigma_calibration.centre_within);
+            s.push_str(&format!(
+                "| {name} | {} | {} | {} | {} | {} | {} / {} | {} | {} | {within} |\n",
+                score.frames,
+                num(100.0 * score.availability, 1),
+                score.clear_frames,
+                num(100.0 * score.clear_availability, 1),
+                score.valid_but_wrong,
+                num(score.valid_centre_px.mean_abs, 2),
+                num(score.valid_centre_px.max_abs, 2),
+                num(score.valid_radius_px.mean_abs, 2),
+                num(score.valid_range_relative_mean_percent, 2),
+            ));
         }
     }
 
@@ -386,19 +551,26 @@ impl Metrics {
         );
         let c = &self.sigma_calibration;
         if c.results > 0 {
-            let pct = |f: Option<[f64; 3]>| {
-                f.map_or("n/a".into(), |f| f.map(|v| num(100.0 * v, 1)).join(" / "))
-            };
             line(
                 &mut s,
                 format!(
                     "Uncertainty scored against the error, over {} valid results: centre within 1 / 2 / 3 sigma {} % (Gaussian 68.3 / 95.4 / 99.7), range {} %; median centre sigma {} px",
                     c.results,
-                    pct(c.centre_within),
-                    pct(c.range_within),
+                    percents(c.centre_within),
+                    percents(c.range_within),
                     num(c.centre_sigma_median_px.unwrap_or(f64::NAN), 2),
                 ),
             );
+        }
+        if self
+            .situations
+            .by_situation
+            .keys()
+            .any(|k| k != "unlabelled")
+        {
+            line(&mut s, String::new());
+            self.situation_table(&mut s);
+            line(&mut s, String::new());
         }
         let d = &self.centre_by_dimorphos;
         line(

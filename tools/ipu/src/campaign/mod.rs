@@ -19,6 +19,7 @@ use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
 use crate::imageio::{ImageIoError, read_image};
+use ipu_scene::situation::Situation;
 use ipu_scene::{FrameTruth, SceneError, SceneGenerator};
 
 pub use metrics::Metrics;
@@ -134,6 +135,10 @@ pub struct FrameRecord {
     pub sun_image_azimuth_deg: f64,
     pub focal_px: f64,
     pub dimorphos_in_view: bool,
+    /// Didymos' situation beside Dimorphos, and the fraction of its lit limb that is clear
+    /// (`None` for truth files written before the labels existed).
+    pub situation: Option<Situation>,
+    pub lit_limb_clear: Option<f64>,
     pub estimate: Option<Estimate>,
     /// The failure message when `estimate` is `None`.
     pub error: String,
@@ -163,6 +168,8 @@ impl FrameRecord {
             sun_image_azimuth_deg: truth.sun_image_azimuth_deg,
             focal_px: truth.focal_px,
             dimorphos_in_view: truth.dimorphos.in_view,
+            situation: truth.didymos.situation,
+            lit_limb_clear: truth.didymos.lit_limb_clear,
             estimate,
             error,
             elapsed_s,

@@ -1,15 +1,19 @@
 //! The paper's figures (section 6): range (Figure 8), centre x and y (Figures 9, 10) and
 //! radius (Figure 12), truth in blue and estimate in orange over the frames, and the first-frame
-//! overlay (Figure 11, drawn by the tools' one overlay painter, [`crate::figures`]). Each plot is
-//! written as PNG and SVG.
+//! overlay (Figure 11, drawn by the tools' one overlay painter, [`crate::figures`]); and the centre
+//! error of every frame coloured by its situation, filled where flagged valid (Figure 13). Each
+//! plot is written as PNG and SVG.
 
 use std::path::Path;
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
+use super::metrics::WRONG_CENTRE_PX;
 use super::{CampaignError, FirstFrame, FrameRecord};
 use crate::figures::{self, FONT, Mark, Plot, write_plot};
+use ipu_scene::situation::Situation;
+use pus::tm::Validity;
 
 const TRUTH: RGBColor = RGBColor(31, 119, 180);
 const ESTIMATE: RGBColor = RGBColor(255, 127, 14);
@@ -113,6 +117,118 @@ impl Plot for SeriesPlot<'_> {
     }
 }
 
+/// Figure 13: the centre error of each frame on a log scale, one colour per situation, a filled
+/// dot where the result is flagged CENTRE_VALID and a ring where it is not; the line is the
+/// 5 px bound a valid result must keep.
+struct SituationPlot {
+    /// One group per situation, in [`Situation::ALL`]'s order; the last holds the unlabelled
+    /// frames.
+    points: Vec<SituationPoints>,
+    x_max: f64,
+}
+
+/// A situation's name, colour, and (frame, error px, flagged valid) per estimate.
+type SituationPoints = (&'static str, RGBColor, Vec<(f64, f64, bool)>);
+
+/// Errors below this are drawn on it, so a log axis can show a perfect result.
+const ERROR_FLOOR_PX: f64 = 0.01;
+
+impl SituationPlot {
+    fn new(records: &[FrameRecord]) -> Self {
+        let palette = [
+            RGBColor(214, 39, 40),
+            RGBColor(148, 103, 189),
+            RGBColor(140, 86, 75),
+            RGBColor(255, 127, 14),
+            RGBColor(227, 119, 194),
+            RGBColor(44, 160, 44),
+            RGBColor(31, 119, 180),
+        ];
+        let groups = Situation::ALL
+            .iter()
+            .map(|s| (Some(*s), s.name()))
+            .chain([(None, "unlabelled")])
+            .zip(palette.into_iter().chain([RGBColor(127, 127, 127)]));
+        let points = groups
+            .map(|((situation, name), colour)| {
+                let pts = records
+                    .iter()
+                    .filter(|r| r.situation == situation)
+                    .filter_map(|r| {
+                        let e = r.estimate?;
+                        let d = (e.centre_px[0] - r.true_centre_px[0])
+                            .hypot(e.centre_px[1] - r.true_centre_px[1]);
+                        let valid =
+                            Validity::from_bits_retain(e.validity).contains(Validity::CENTRE_VALID);
+                        Some((r.index as f64, d.max(ERROR_FLOOR_PX), valid))
+                    })
+                    .collect();
+                (name, colour, pts)
+            })
+            .collect();
+        Self {
+            points,
+            x_max: records.iter().map(|r| r.index).max().unwrap_or(1).max(1) as f64,
+        }
+    }
+}
+
+impl Plot for SituationPlot {
+    fn size(&self) -> (u32, u32) {
+        (900, 500)
+    }
+
+    fn draw<DB: DrawingBackend>(
+        &self,
+        root: &DrawingArea<DB, Shift>,
+    ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+        let hi = self
+            .points
+            .iter()
+            .flat_map(|(_, _, p)| p.iter().map(|p| p.1))
+            .fold(10.0 * WRONG_CENTRE_PX, f64::max);
+        root.fill(&WHITE)?;
+        let mut chart = ChartBuilder::on(root)
+            .margin(15)
+            .caption(
+                "Centre error by situation (filled: flagged valid)",
+                (FONT, 22),
+            )
+            .x_label_area_size(40)
+            .y_label_area_size(70)
+            .build_cartesian_2d(0.0..self.x_max, (ERROR_FLOOR_PX..hi * 1.5).log_scale())?;
+        chart
+            .configure_mesh()
+            .x_desc("frame")
+            .y_desc("centre error [px]")
+            .draw()?;
+        chart.draw_series(LineSeries::new(
+            [(0.0, WRONG_CENTRE_PX), (self.x_max, WRONG_CENTRE_PX)],
+            BLACK.mix(0.6).stroke_width(1),
+        ))?;
+        for (name, colour, points) in self.points.iter().filter(|g| !g.2.is_empty()) {
+            let colour = *colour;
+            chart
+                .draw_series(points.iter().map(|&(x, y, valid)| {
+                    let style = if valid {
+                        colour.filled()
+                    } else {
+                        colour.stroke_width(1)
+                    };
+                    Circle::new((x, y), 3, style)
+                }))?
+                .label(*name)
+                .legend(move |(x, y)| Circle::new((x + 10, y), 4, colour.filled()));
+        }
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()?;
+        Ok(())
+    }
+}
+
 /// Writes a series plot as PNG and SVG.
 fn series_plot(
     path: &Path,
@@ -126,7 +242,7 @@ fn series_plot(
     write_plot(path, &plot).map_err(|e| plot_err(path, e.reason))
 }
 
-/// Figures 8, 9, 10 and 12.
+/// Figures 8, 9, 10, 12 and 13.
 pub fn figures(dir: &Path, records: &[FrameRecord]) -> Result<(), CampaignError> {
     series_plot(
         &dir.join("fig8_range.png"),
@@ -159,7 +275,9 @@ pub fn figures(dir: &Path, records: &[FrameRecord]) -> Result<(), CampaignError>
         records,
         |r| r.true_radius_px,
         |r| r.estimate.and_then(|e| e.radius_px),
-    )
+    )?;
+    let path = dir.join("fig13_error_by_situation.png");
+    write_plot(&path, &SituationPlot::new(records)).map_err(|e| plot_err(&path, e.reason))
 }
 
 /// Figure 11: the frame with the estimate and the truth drawn on it ([`figures::write_overlay`]).

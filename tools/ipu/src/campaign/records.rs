@@ -10,6 +10,7 @@ use std::path::Path;
 use serde::{Deserialize, Serialize, Serializer};
 
 use super::{CampaignError, Estimate, FrameRecord, Uncertainty};
+use ipu_scene::situation::Situation;
 
 /// One row of `frames.csv`; its field names are the header.
 #[derive(Debug, Serialize, Deserialize)]
@@ -30,6 +31,12 @@ struct Row {
     #[serde(serialize_with = "shortest")]
     focal_px: f64,
     dimorphos_in_view: bool,
+    /// Didymos' situation and its clear lit-limb fraction; empty in files from truth without
+    /// them.
+    #[serde(default)]
+    situation: Option<Situation>,
+    #[serde(default, serialize_with = "shortest_opt")]
+    lit_limb_clear: Option<f64>,
     status: Status,
     #[serde(serialize_with = "shortest_opt")]
     est_cx: Option<f64>,
@@ -94,6 +101,8 @@ impl Row {
             sun_azimuth_deg: r.sun_image_azimuth_deg,
             focal_px: r.focal_px,
             dimorphos_in_view: r.dimorphos_in_view,
+            situation: r.situation,
+            lit_limb_clear: r.lit_limb_clear,
             status: if e.is_some() {
                 Status::Ok
             } else {
@@ -154,6 +163,8 @@ impl Row {
             sun_image_azimuth_deg: self.sun_azimuth_deg,
             focal_px: self.focal_px,
             dimorphos_in_view: self.dimorphos_in_view,
+            situation: self.situation,
+            lit_limb_clear: self.lit_limb_clear,
             estimate,
             elapsed_s: self.elapsed_s,
             error: self.error,
@@ -246,6 +257,8 @@ mod tests {
             sun_image_azimuth_deg: -12.5,
             focal_px: 10_617.0,
             dimorphos_in_view: index.is_multiple_of(2),
+            situation: (index == 0).then_some(Situation::OtherInFront),
+            lit_limb_clear: (index == 0).then_some(0.625),
             estimate,
             error: error.into(),
             elapsed_s: 0.004,
@@ -280,7 +293,7 @@ mod tests {
             lines.next(),
             Some(
                 "index,true_cx,true_cy,true_radius_px,true_range_m,phase_deg,sun_azimuth_deg,\
-                 focal_px,dimorphos_in_view,status,est_cx,est_cy,est_radius_px,\
+                 focal_px,dimorphos_in_view,situation,lit_limb_clear,status,est_cx,est_cy,est_radius_px,\
                  est_coarse_radius_px,est_range_m,validity,est_sigma_x_px,est_sigma_y_px,\
                  est_sigma_range_m,limb_rms_px,limb_coverage,elapsed_s,error"
             )
@@ -289,7 +302,7 @@ mod tests {
         assert_eq!(
             lines.next(),
             Some(
-                "0,509.5,0.30000000000000004,40,10000,71.25,-12.5,10617,true,ok,510.25,\
+                "0,509.5,0.30000000000000004,40,10000,71.25,-12.5,10617,true,other-in-front,0.625,ok,510.25,\
                  0.3333333333333333,39.5,,10123.456,5,0.25,0.5,30,0.125,0.75,0.004,"
             )
         );

@@ -12,8 +12,10 @@ use super::common::Completion;
 
 use crate::imageio::{write_pgm, write_png};
 use ipu_scene::photometry::Reflectance;
-use ipu_scene::scenario::{FlybyConfig, HoverConfig, MonteCarloConfig, Trajectory};
-use ipu_scene::{FrameTruth, SceneConfig, SceneGenerator};
+use ipu_scene::scenario::{
+    FlybyConfig, HoverConfig, MonteCarloConfig, MutualEventsConfig, Trajectory,
+};
+use ipu_scene::{FrameTruth, SceneConfig, SceneGenerator, ShapeSource};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum Scenario {
@@ -21,6 +23,10 @@ pub enum Scenario {
     Flyby,
     /// 30 km hover at 45 deg phase, 60 frames 10 min apart.
     Hover,
+    /// Dimorphos over three orbits from 22 km near the orbit plane, 50 deg phase, 600 frames:
+    /// beside Didymos' limb, in front of it, behind it, its shadow on it; 15 % of the frames with
+    /// Didymos cut by the image border.
+    MutualEvents,
     /// Random geometry, illumination and camera errors per frame.
     MonteCarlo,
 }
@@ -52,6 +58,11 @@ pub struct SceneArgs {
     /// Sub-samples per pixel side (1 to 4).
     #[arg(long)]
     pub supersampling: Option<usize>,
+    /// Smooth ellipsoids of the bodies' extents and sizes instead of the rough procedural
+    /// shapes (ridge, craters, boulders): what the other body does to an algorithm, apart from
+    /// what the shape does.
+    #[arg(long)]
+    pub smooth_bodies: bool,
 }
 
 impl SceneArgs {
@@ -68,16 +79,26 @@ impl SceneArgs {
                 trajectory: match self.scenario {
                     Scenario::Flyby => Trajectory::Flyby(FlybyConfig::default()),
                     Scenario::Hover => Trajectory::Hover(HoverConfig::default()),
+                    Scenario::MutualEvents => {
+                        Trajectory::MutualEvents(MutualEventsConfig::default())
+                    }
                     Scenario::MonteCarlo => Trajectory::MonteCarlo(MonteCarloConfig::default()),
                 },
                 ..SceneConfig::default()
             },
         };
         if let Some(n) = self.frames {
-            match &mut config.trajectory {
-                Trajectory::Flyby(c) => c.frames = n,
-                Trajectory::Hover(c) => c.frames = n,
-                Trajectory::MonteCarlo(c) => c.frames = n,
+            *config.trajectory.frames_mut() = n;
+        }
+        if self.smooth_bodies {
+            for body in [&mut config.didymos, &mut config.dimorphos] {
+                match &mut body.shape {
+                    ShapeSource::Procedural(shape) => *shape = shape.smoothed(),
+                    ShapeSource::Obj { path, .. } => anyhow::bail!(
+                        "--smooth-bodies needs procedural shapes, not the mesh {}",
+                        path.display()
+                    ),
+                }
             }
         }
         if let Some(seed) = self.seed {
