@@ -57,7 +57,8 @@ impl CuspLocator {
     /// `(x, y)` (so that a second body farther away does not count). `(sun_x, sun_y)` is the
     /// image-plane sun direction (not necessarily unit). `None` when the sun is too close to
     /// the line of sight for the across direction to mean anything, too few pixels are lit, or
-    /// the lit region within reach touches the image border (a cusp may lie beyond it).
+    /// a cusp is cut by the image border (lit pixels on the border within a tenth of the
+    /// lit region's width of either extreme across the sun: the cusp may lie beyond it).
     #[allow(clippy::too_many_arguments)]
     pub fn locate(
         &mut self,
@@ -92,6 +93,8 @@ impl CuspLocator {
             return None;
         }
         let mut lit = 0u32;
+        // The lowest and highest across-sun offsets of lit pixels on the image border.
+        let mut border = (f64::INFINITY, f64::NEG_INFINITY);
         for py in y0 as usize..=y1 as usize {
             let dy = py as f64 - y;
             let (first, last) = (x0 as usize, x1 as usize);
@@ -99,7 +102,8 @@ impl CuspLocator {
                 let dx = px as f64 - x;
                 if v > threshold && dx * dx + dy * dy <= reach * reach {
                     if px == 0 || py == 0 || px + 1 == w || py + 1 == h {
-                        return None;
+                        let offset = dx * ax + dy * ay;
+                        border = (border.0.min(offset), border.1.max(offset));
                     }
                     // Offsets lie in [-reach, reach] with reach < half, so the bin is in range.
                     let bin = (dx * ax + dy * ay + half).floor() as usize;
@@ -119,6 +123,10 @@ impl CuspLocator {
         };
         let (low, high) = extremes(CUSP_QUANTILE)?;
         let (outer_low, outer_high) = extremes(CUSP_WIDTH_QUANTILE)?;
+        let margin = 0.1 * (outer_high - outer_low);
+        if border.0 < outer_low + margin || border.1 > outer_high - margin {
+            return None;
+        }
         let offset = 0.5 * (low + high);
         Some(Cusps {
             axis: (ax, ay),
