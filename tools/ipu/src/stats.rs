@@ -75,6 +75,15 @@ impl ErrorStats {
     }
 }
 
+/// Nearest-rank percentile (`p` from 0 to 1) of sorted values; None for none.
+pub fn percentile(sorted: &[f64], p: f64) -> Option<f64> {
+    if sorted.is_empty() {
+        return None;
+    }
+    let rank = (p * sorted.len() as f64).ceil() as usize;
+    Some(sorted[rank.clamp(1, sorted.len()) - 1])
+}
+
 /// The unit image direction towards the sun from the sun vector's image components (x right,
 /// y down); `None` when the sun is along the line of sight (no image direction).
 pub fn image_sun_axis(sun_x: f64, sun_y: f64) -> Option<[f64; 2]> {

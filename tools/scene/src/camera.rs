@@ -119,6 +119,38 @@ impl Camera {
         [self.cx + self.focal_px * x, self.cy + self.focal_px * y]
     }
 
+    /// The undistorted pixel region (lowest and highest x, y) the raw image's pixels cover,
+    /// edges included: the frame itself without distortion, else the undistorted footprint of
+    /// its border (the distortion is smooth and small, so the border's image bounds the whole
+    /// frame's), never beyond half a frame outside it whatever the model.
+    pub fn undistorted_bounds(&self) -> ([f64; 2], [f64; 2]) {
+        let (w, h) = (self.width as f64, self.height as f64);
+        let (mut lo, mut hi) = ([-0.5f64, -0.5], [w - 0.5, h - 0.5]);
+        if self.distortion.is_identity() {
+            return (lo, hi);
+        }
+        let steps = 64;
+        for k in 0..=steps {
+            let t = k as f64 / steps as f64;
+            for p in [
+                [t * w - 0.5, -0.5],
+                [t * w - 0.5, h - 0.5],
+                [-0.5, t * h - 0.5],
+                [w - 0.5, t * h - 0.5],
+            ] {
+                let u = self.undistort_px(p);
+                for i in 0..2 {
+                    lo[i] = lo[i].min(u[i]);
+                    hi[i] = hi[i].max(u[i]);
+                }
+            }
+        }
+        (
+            [lo[0].max(-w / 2.0), lo[1].max(-h / 2.0)],
+            [hi[0].min(1.5 * w), hi[1].min(1.5 * h)],
+        )
+    }
+
     /// The instantaneous field of view of one pixel at the principal point, rad.
     pub fn ifov(&self) -> f64 {
         1.0 / self.focal_px

@@ -10,6 +10,7 @@
 pub mod camera;
 pub mod frame;
 pub mod mesh;
+pub mod motion;
 pub mod photometry;
 pub mod render;
 pub mod scenario;
@@ -25,6 +26,7 @@ use thiserror::Error;
 use camera::Camera;
 use frame::{Mat3, Quaternion};
 use mesh::Mesh;
+use motion::SurfaceView;
 use render::{PlacedBody, RenderSettings, Renderer};
 use scenario::{FlybyConfig, FrameGeometry, SystemConfig, Trajectory};
 use sensor::{Calibration, SensorConfig};
@@ -337,6 +339,70 @@ impl SceneGenerator {
         self.render_geometry(g)
     }
 
+    /// Frame `index` ready for ray casts onto its bodies: the truth of the image motion between
+    /// two frames is [`motion::true_position`] of their views (`tools/docs/campaign.md`).
+    pub fn surface_view(&self, index: usize) -> Result<SurfaceView<'_>, SceneError> {
+        let g = self.geometries.get(index).ok_or(SceneError::NoSuchFrame {
+            index,
+            count: self.geometries.len(),
+        })?;
+        self.surface_view_geometry(g)
+    }
+
+    /// [`Self::surface_view`] at a caller-given geometry (as [`Self::render_geometry`]).
+    pub fn surface_view_geometry(&self, g: &FrameGeometry) -> Result<SurfaceView<'_>, SceneError> {
+        validate_camera(&g.camera)?;
+        let sun = g.attitude.transpose().apply(self.config.system.sun());
+        Ok(SurfaceView::new(g.camera, self.placed_bodies(g)?, sun))
+    }
+
+    /// Didymos and Dimorphos (in that order) placed in the camera frame of geometry `g`.
+    fn placed_bodies(&self, g: &FrameGeometry) -> Result<[PlacedBody<'_>; 2], SceneError> {
+        let t = g.time_s;
+        let sys = &self.config.system;
+        fn place<'a>(
+            g: &FrameGeometry,
+            body: &'static str,
+            mesh: &'a Mesh,
+            attitude: Mat3,
+            position: Vec3,
+            albedo: f64,
+        ) -> Result<PlacedBody<'a>, SceneError> {
+            let to_cam = g.attitude.transpose();
+            let position = to_cam.apply(position - g.camera_position);
+            if position.norm() <= mesh.bounding_radius {
+                return Err(SceneError::CameraInsideBody {
+                    index: g.index,
+                    body,
+                });
+            }
+            Ok(PlacedBody {
+                mesh,
+                rotation: to_cam.mul(&attitude),
+                position,
+                albedo,
+            })
+        }
+        Ok([
+            place(
+                g,
+                "Didymos",
+                &self.didymos,
+                sys.didymos_attitude(t),
+                Vec3::default(),
+                self.config.didymos.albedo,
+            )?,
+            place(
+                g,
+                "Dimorphos",
+                &self.dimorphos,
+                sys.dimorphos_attitude(t),
+                sys.dimorphos_position(t),
+                self.config.dimorphos.albedo,
+            )?,
+        ])
+    }
+
     /// Renders a frame at a caller-given geometry (camera position, attitude, time and camera)
     /// instead of one of the scenario's: the mock GNC-ASW points the camera itself. `g.index`
     /// seeds the sensor noise and names the frame in errors and truth. Deterministic for the
@@ -351,51 +417,9 @@ impl SceneGenerator {
                 g.camera.width, g.camera.height, nominal.width, nominal.height
             )));
         }
+        let bodies = self.placed_bodies(g)?;
         let to_cam = g.attitude.transpose();
-        let t = g.time_s;
-        let sys = &self.config.system;
-        fn place<'a>(
-            index: usize,
-            g: &FrameGeometry,
-            body: &'static str,
-            mesh: &'a Mesh,
-            attitude: Mat3,
-            position: Vec3,
-            albedo: f64,
-        ) -> Result<PlacedBody<'a>, SceneError> {
-            let to_cam = g.attitude.transpose();
-            let position = to_cam.apply(position - g.camera_position);
-            if position.norm() <= mesh.bounding_radius {
-                return Err(SceneError::CameraInsideBody { index, body });
-            }
-            Ok(PlacedBody {
-                mesh,
-                rotation: to_cam.mul(&attitude),
-                position,
-                albedo,
-            })
-        }
-        let bodies = [
-            place(
-                index,
-                g,
-                "Didymos",
-                &self.didymos,
-                sys.didymos_attitude(t),
-                Vec3::default(),
-                self.config.didymos.albedo,
-            )?,
-            place(
-                index,
-                g,
-                "Dimorphos",
-                &self.dimorphos,
-                sys.dimorphos_attitude(t),
-                sys.dimorphos_position(t),
-                self.config.dimorphos.albedo,
-            )?,
-        ];
-        let sun = to_cam.apply(sys.sun());
+        let sun = to_cam.apply(self.config.system.sun());
         let radiance = if g.camera == self.config.camera {
             self.renderer.render(&bodies, sun)
         } else {

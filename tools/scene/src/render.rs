@@ -321,31 +321,7 @@ impl Renderer {
     pub fn new(camera: Camera, settings: RenderSettings) -> Self {
         let s = settings.supersampling;
         assert!((1..=4).contains(&s), "supersampling {s} outside 1..=4");
-        let (w, h) = (camera.width as f64, camera.height as f64);
-        let (mut lo, mut hi) = ([-0.5f64, -0.5], [w - 0.5, h - 0.5]);
-        if !camera.distortion.is_identity() {
-            // The undistorted footprint of the image border (the distortion is smooth and small,
-            // so the border's image bounds the whole frame's).
-            let steps = 64;
-            for k in 0..=steps {
-                let t = k as f64 / steps as f64;
-                for p in [
-                    [t * w - 0.5, -0.5],
-                    [t * w - 0.5, h - 0.5],
-                    [-0.5, t * h - 0.5],
-                    [w - 0.5, t * h - 0.5],
-                ] {
-                    let u = camera.undistort_px(p);
-                    for i in 0..2 {
-                        lo[i] = lo[i].min(u[i]);
-                        hi[i] = hi[i].max(u[i]);
-                    }
-                }
-            }
-            // Never let a wild model blow the grid up beyond twice the frame.
-            lo = [lo[0].max(-w / 2.0), lo[1].max(-h / 2.0)];
-            hi = [hi[0].min(1.5 * w), hi[1].min(1.5 * h)];
-        }
+        let (lo, hi) = camera.undistorted_bounds();
         let origin = [
             (lo[0] + 0.5).floor() as i64 - 1,
             (lo[1] + 0.5).floor() as i64 - 1,

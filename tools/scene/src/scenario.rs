@@ -1,6 +1,7 @@
 //! The Didymos system's motion and the observation geometries: the paper's close fly-by (section 6:
 //! range about 20 km down to 8.5 km, phase 90 deg down to about 70 deg, first frame off-centre), a
-//! 30 km hover (early characterisation phase) and a seeded Monte Carlo draw.
+//! 30 km hover (early characterisation phase), a close approach where Didymos fills the field of
+//! view (for feature tracking) and a seeded Monte Carlo draw.
 //!
 //! Frames: the inertial system frame has its origin at Didymos' centre of mass (the barycentre's
 //! 11 m offset is neglected), z along Didymos' spin pole, which is also the pole of Dimorphos'
@@ -153,6 +154,59 @@ impl Default for HoverConfig {
     }
 }
 
+/// Close approach for feature tracking: Didymos fills the field of view while the camera goes in
+/// and out between two ranges, the range changing by the same factor every frame (the image
+/// scale changes by `range_step` between any two consecutive frames, growing on the way in and
+/// shrinking on the way out), the body spinning under the camera, the camera pointed at
+/// Didymos' centre with jitter. Every consecutive pair is a tracking pair.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CloseApproachConfig {
+    pub frames: usize,
+    /// The farthest and the nearest range, km (the first frame is at the farthest).
+    pub range_km: [f64; 2],
+    /// Relative range change per frame, 0.001 to 0.1 (0.015: 1.5 %).
+    pub range_step: f64,
+    pub phase_deg: f64,
+    /// Seconds between frames. Didymos turns 1 deg per 22.6 s, and the Sun with it over the
+    /// surface: the shading and the shadows, the texture a tracker follows, then move across
+    /// the surface (the default 2 s turns it by 0.09 deg a frame).
+    pub interval_s: f64,
+    pub view_tilt_deg: f64,
+    pub sun_azimuth_deg: f64,
+    /// Pointing jitter, px RMS per axis.
+    pub jitter_px: f64,
+}
+
+impl Default for CloseApproachConfig {
+    fn default() -> Self {
+        Self {
+            frames: 200,
+            range_km: [7.0, 3.5],
+            range_step: 0.015,
+            phase_deg: 45.0,
+            interval_s: 2.0,
+            view_tilt_deg: 15.0,
+            sun_azimuth_deg: 30.0,
+            jitter_px: 3.0,
+        }
+    }
+}
+
+impl CloseApproachConfig {
+    /// The range of frame `i`, m: steps of `range_step` in from the farthest range to the
+    /// nearest, then out again, and so on.
+    pub fn range_m(&self, i: usize) -> f64 {
+        let [far, near] = self.range_km;
+        let ratio = 1.0 + self.range_step;
+        // Whole steps between the two ranges (at least one).
+        let leg = ((far / near).ln() / ratio.ln()).round().max(1.0) as usize;
+        let phase = i % (2 * leg);
+        let steps = if phase <= leg { phase } else { 2 * leg - phase };
+        1e3 * far / ratio.powi(steps as i32)
+    }
+}
+
 /// Independent random frames: geometry, illumination and camera errors drawn per frame.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -189,6 +243,7 @@ impl Default for MonteCarloConfig {
 pub enum Trajectory {
     Flyby(FlybyConfig),
     Hover(HoverConfig),
+    CloseApproach(CloseApproachConfig),
     MonteCarlo(MonteCarloConfig),
 }
 
@@ -247,6 +302,7 @@ impl Trajectory {
         match self {
             Trajectory::Flyby(c) => c.frames,
             Trajectory::Hover(c) => c.frames,
+            Trajectory::CloseApproach(c) => c.frames,
             Trajectory::MonteCarlo(c) => c.frames,
         }
     }
@@ -277,6 +333,20 @@ impl Trajectory {
                     && ok_step(c.jitter_px);
                 if !ok {
                     return bad("hover range > 1 km, phase in 0..=170 deg");
+                }
+            }
+            Trajectory::CloseApproach(c) => {
+                let ok = c.range_km.iter().all(|&r| ok_range(r))
+                    && c.range_km[0] > c.range_km[1]
+                    && (0.001..=0.1).contains(&c.range_step)
+                    && ok_phase(c.phase_deg)
+                    && ok_step(c.interval_s)
+                    && ok_step(c.jitter_px);
+                if !ok {
+                    return bad(
+                        "close approach: ranges > 1 km, the first the farther, range_step \
+                                in 0.001..=0.1, phase in 0..=170 deg",
+                    );
                 }
             }
             Trajectory::MonteCarlo(c) => {
@@ -357,6 +427,27 @@ impl Trajectory {
                     view_direction(sun, c.phase_deg.to_radians(), c.view_tilt_deg.to_radians())
                         .scale(c.range_km * 1e3);
                 for i in 0..n {
+                    let offset = [gauss(c.jitter_px), gauss(c.jitter_px)];
+                    frames.push(FrameGeometry {
+                        index: i,
+                        time_s: i as f64 * c.interval_s,
+                        camera_position: position,
+                        attitude: pointing(
+                            position,
+                            sun,
+                            c.sun_azimuth_deg.to_radians(),
+                            offset,
+                            camera.focal_px,
+                        ),
+                        camera: *camera,
+                    });
+                }
+            }
+            Trajectory::CloseApproach(c) => {
+                let direction =
+                    view_direction(sun, c.phase_deg.to_radians(), c.view_tilt_deg.to_radians());
+                for i in 0..n {
+                    let position = direction.scale(c.range_m(i));
                     let offset = [gauss(c.jitter_px), gauss(c.jitter_px)];
                     frames.push(FrameGeometry {
                         index: i,
@@ -455,6 +546,35 @@ mod tests {
         );
         let (x, y, z) = (m.column(0), m.column(1), m.column(2));
         assert!((x.cross(y) - z).norm() < 1e-12 && (x.norm() - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn close_approach_steps_the_range_in_and_out_by_the_same_factor() {
+        let c = CloseApproachConfig::default();
+        // 7 km to 3.5 km in steps of 1.5 %: ln 2 / ln 1.015 = 46.6, so 47 steps each way.
+        assert_eq!(c.range_m(0), 7000.0);
+        assert!((c.range_m(47) - 7000.0 / 1.015f64.powi(47)).abs() < 1e-9);
+        assert!((c.range_m(47) / 3500.0 - 1.0).abs() < 0.01);
+        assert_eq!(c.range_m(94), 7000.0);
+        for i in 0..300 {
+            let ratio = c.range_m(i) / c.range_m(i + 1);
+            let step = ratio.max(1.0 / ratio) - 1.0;
+            assert!((step - 0.015).abs() < 1e-12, "frame {i}: {ratio}");
+        }
+        let frames = Trajectory::CloseApproach(c)
+            .geometries(&SystemConfig::default(), &Camera::afc(), 1)
+            .unwrap();
+        assert_eq!(frames.len(), 200);
+        let sun = SystemConfig::default().sun();
+        for g in &frames {
+            let alpha = g.camera_position.normalized().unwrap().dot(sun).acos();
+            assert!((alpha.to_degrees() - 45.0).abs() < 1e-9);
+        }
+        let bad = Trajectory::CloseApproach(CloseApproachConfig {
+            range_km: [3.0, 7.0],
+            ..CloseApproachConfig::default()
+        });
+        assert!(bad.validate().is_err());
     }
 
     #[test]

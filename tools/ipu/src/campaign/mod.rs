@@ -5,8 +5,12 @@
 //! The campaign is generic over the algorithm ([`Estimator`]); it sees only the image, the sun
 //! vector and the frame index, never the truth. `--shard K/N` runs frames with `index % N == K`,
 //! and [`records::merge`] joins shard outputs, so a batch scheduler can spread a campaign.
+//!
+//! KLT, which gives no centre, has a campaign of its own over frame pairs ([`klt`]), scored
+//! against the generator's true image motion.
 
 pub mod estimators;
+pub mod klt;
 pub mod metrics;
 pub mod plots;
 pub mod records;
@@ -46,6 +50,12 @@ pub enum CampaignError {
     Plot { path: String, reason: String },
     #[error("merge: {0}")]
     Merge(String),
+    /// The algorithm could not run at all (not a per-frame failure).
+    #[error("{0}")]
+    Algorithm(String),
+    /// The truth does not belong to the frames.
+    #[error("truth: {0}")]
+    TruthMismatch(String),
 }
 
 /// What an algorithm is given: no truth.
@@ -247,6 +257,14 @@ impl FrameSource {
 
     pub fn is_empty(&self) -> bool {
         self.len() == 0
+    }
+
+    /// The scene generator of generated frames.
+    pub fn generator(&self) -> Option<&SceneGenerator> {
+        match self {
+            FrameSource::Generated(g) => Some(g),
+            FrameSource::Folder { .. } => None,
+        }
     }
 
     /// The `k`-th frame (image and truth).

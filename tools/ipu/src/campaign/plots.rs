@@ -1,14 +1,14 @@
 //! The paper's figures (section 6): range (Figure 8), centre x and y (Figures 9, 10) and
 //! radius (Figure 12), truth in blue and estimate in orange over the frames, and the first-frame
 //! overlay (Figure 11, drawn by the tools' one overlay painter, [`crate::figures`]). Each plot is
-//! written as PNG and SVG.
+//! written as PNG and SVG. The KLT campaign has figures of its own ([`klt_figures`]).
 
 use std::path::Path;
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::{CampaignError, FirstFrame, FrameRecord};
+use super::{CampaignError, FirstFrame, FrameRecord, klt};
 use crate::figures::{self, FONT, Mark, Plot, write_plot};
 
 const TRUTH: RGBColor = RGBColor(31, 119, 180);
@@ -21,36 +21,59 @@ fn plot_err(path: &Path, e: impl std::fmt::Display) -> CampaignError {
     }
 }
 
-/// One truth-versus-estimate figure over the frames.
+/// One named line of a [`SeriesPlot`].
+struct Series {
+    label: String,
+    colour: RGBColor,
+    points: Vec<(f64, f64)>,
+    /// Dots on the points as well as the line.
+    dots: bool,
+}
+
+/// Lines over the frames (or the frame pairs).
 struct SeriesPlot<'a> {
     title: &'a str,
+    x_label: &'a str,
     y_label: &'a str,
-    truth: Vec<(f64, f64)>,
-    estimate: Vec<(f64, f64)>,
+    series: Vec<Series>,
     x_max: f64,
 }
 
 impl<'a> SeriesPlot<'a> {
-    fn new(
+    /// Truth in blue against the estimate in orange, over the frames.
+    fn truth_and_estimate(
         title: &'a str,
         y_label: &'a str,
         records: &[FrameRecord],
         truth: impl Fn(&FrameRecord) -> f64,
         estimate: impl Fn(&FrameRecord) -> Option<f64>,
     ) -> Self {
+        let finite = |points: Vec<(f64, f64)>| points.into_iter().filter(|p| p.1.is_finite());
         Self {
             title,
+            x_label: "frame",
             y_label,
-            truth: records
-                .iter()
-                .map(|r| (r.index as f64, truth(r)))
-                .filter(|p| p.1.is_finite())
-                .collect(),
-            estimate: records
-                .iter()
-                .filter_map(|r| estimate(r).map(|v| (r.index as f64, v)))
-                .filter(|p| p.1.is_finite())
-                .collect(),
+            series: vec![
+                Series {
+                    label: "truth".into(),
+                    colour: TRUTH,
+                    points: finite(records.iter().map(|r| (r.index as f64, truth(r))).collect())
+                        .collect(),
+                    dots: false,
+                },
+                Series {
+                    label: "estimate".into(),
+                    colour: ESTIMATE,
+                    points: finite(
+                        records
+                            .iter()
+                            .filter_map(|r| estimate(r).map(|v| (r.index as f64, v)))
+                            .collect(),
+                    )
+                    .collect(),
+                    dots: true,
+                },
+            ],
             x_max: records.iter().map(|r| r.index).max().unwrap_or(1).max(1) as f64,
         }
     }
@@ -66,9 +89,9 @@ impl Plot for SeriesPlot<'_> {
         root: &DrawingArea<DB, Shift>,
     ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
         let (mut lo, mut hi) = self
-            .truth
+            .series
             .iter()
-            .chain(&self.estimate)
+            .flat_map(|s| &s.points)
             .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
                 (a.min(p.1), b.max(p.1))
             });
@@ -85,25 +108,21 @@ impl Plot for SeriesPlot<'_> {
             .build_cartesian_2d(0.0..self.x_max, (lo - pad)..(hi + pad))?;
         chart
             .configure_mesh()
-            .x_desc("frame")
+            .x_desc(self.x_label)
             .y_desc(self.y_label)
             .draw()?;
-        for (label, colour, points) in [
-            ("truth", TRUTH, &self.truth),
-            ("estimate", ESTIMATE, &self.estimate),
-        ] {
+        for s in &self.series {
+            let colour = s.colour;
             chart
-                .draw_series(LineSeries::new(points.clone(), colour.stroke_width(2)))?
-                .label(label)
+                .draw_series(LineSeries::new(s.points.clone(), colour.stroke_width(2)))?
+                .label(s.label.as_str())
                 .legend(move |(x, y)| {
                     PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2))
                 });
+            if s.dots {
+                chart.draw_series(s.points.iter().map(|&p| Circle::new(p, 2, colour.filled())))?;
+            }
         }
-        chart.draw_series(
-            self.estimate
-                .iter()
-                .map(|&p| Circle::new(p, 2, ESTIMATE.filled())),
-        )?;
         chart
             .configure_series_labels()
             .background_style(WHITE.mix(0.8))
@@ -122,7 +141,7 @@ fn series_plot(
     truth: impl Fn(&FrameRecord) -> f64,
     estimate: impl Fn(&FrameRecord) -> Option<f64>,
 ) -> Result<(), CampaignError> {
-    let plot = SeriesPlot::new(title, y_label, records, truth, estimate);
+    let plot = SeriesPlot::truth_and_estimate(title, y_label, records, truth, estimate);
     write_plot(path, &plot).map_err(|e| plot_err(path, e.reason))
 }
 
@@ -176,4 +195,54 @@ pub fn overlay(path: &Path, first: &FirstFrame) -> Result<(), CampaignError> {
     let caption = format!("frame {}: estimate (blue), truth (green)", r.index);
     figures::write_overlay(path, &first.image, estimate, Some(truth), Some(&caption))
         .map_err(|e| plot_err(path, e.reason))
+}
+
+/// The KLT campaign's figures over the frame pairs (x: the pair's first frame):
+/// `klt_error.png`, each pair's median and 95th-percentile error of the tracked features against
+/// the true motion, with the goal's bounds, and `klt_tracked.png`, each pair's tracked fraction
+/// of the features with truth, with the goal's.
+pub fn klt_figures(dir: &Path, pairs: &[klt::PairSummary]) -> Result<(), CampaignError> {
+    let x_max = pairs.iter().map(|p| p.index).max().unwrap_or(1).max(1) as f64;
+    let line = |label: &str, colour, value: &dyn Fn(&klt::PairSummary) -> f64, dots| Series {
+        label: label.into(),
+        colour,
+        points: pairs
+            .iter()
+            .map(|p| (p.index as f64, value(p)))
+            .filter(|p| p.1.is_finite())
+            .collect(),
+        dots,
+    };
+    let goal = |label: &str, value: f64| Series {
+        label: label.into(),
+        colour: RGBColor(120, 120, 120),
+        points: vec![(0.0, value), (x_max, value)],
+        dots: false,
+    };
+    let errors = SeriesPlot {
+        title: "KLT error against the true motion, per frame pair",
+        x_label: "frame pair (first frame)",
+        y_label: "error [px]",
+        series: vec![
+            line("median", TRUTH, &|p| p.median_px, true),
+            line("95th percentile", ESTIMATE, &|p| p.p95_px, true),
+            goal("goal for the median", klt::GOAL_MEDIAN_PX),
+            goal("goal for the 95th percentile", klt::GOAL_P95_PX),
+        ],
+        x_max,
+    };
+    let path = dir.join("klt_error.png");
+    write_plot(&path, &errors).map_err(|e| plot_err(&path, e.reason))?;
+    let tracked = SeriesPlot {
+        title: "KLT tracked fraction of the features with truth, per frame pair",
+        x_label: "frame pair (first frame)",
+        y_label: "tracked fraction",
+        series: vec![
+            line("tracked", TRUTH, &|p| p.tracked_fraction, true),
+            goal("goal", klt::GOAL_TRACKED_FRACTION),
+        ],
+        x_max,
+    };
+    let path = dir.join("klt_tracked.png");
+    write_plot(&path, &tracked).map_err(|e| plot_err(&path, e.reason))
 }

@@ -4,14 +4,15 @@
 
 use std::path::PathBuf;
 
-use anyhow::Context;
+use anyhow::{Context, bail};
 use clap::{Subcommand, ValueEnum};
 
 use super::common::Completion;
 use super::scene::{SceneArgs, progress_bar};
 use crate::campaign::estimators::{IpswEstimator, ThresholdCentroid, clamb_calibration};
 use crate::campaign::{
-    CentreReference, Estimator, FrameSource, Shard, records, run as run_campaign, write_outputs,
+    CentreReference, Estimator, FrameSource, Shard, klt, records, run as run_campaign,
+    write_outputs,
 };
 use ipu_scene::SceneGenerator;
 
@@ -30,6 +31,10 @@ pub enum CampaignAlgorithm {
     Cob,
     /// Thresholded centre of brightness with the Lambert phase correction (a baseline).
     ThresholdCentroid,
+    /// The IP-SW's KLT tracker over every consecutive frame pair (frame k against k + 1),
+    /// scored against the generator's true image motion: tracked fraction, error median and 95th
+    /// percentile, outliers (`tools/docs/campaign.md`). Use it on `--scenario close-approach`.
+    Klt,
 }
 
 #[derive(Debug, clap::Args)]
@@ -119,6 +124,9 @@ pub fn run(args: Args) -> anyhow::Result<Completion> {
 
 fn run_one(args: RunArgs) -> anyhow::Result<Completion> {
     let shard: Shard = args.shard.parse()?;
+    if args.algorithm == CampaignAlgorithm::Klt {
+        return run_klt(&args, shard);
+    }
     let (source, focal_px, calibration) = match &args.input {
         Some(dir) => {
             let source = FrameSource::folder(dir)?;
@@ -161,6 +169,7 @@ fn run_one(args: RunArgs) -> anyhow::Result<Completion> {
             focal_px,
             mean_radius_m: 382.5,
         }),
+        CampaignAlgorithm::Klt => bail!("KLT gives no centre: its campaign runs over frame pairs"),
     };
     let total = (0..source.len()).filter(|&k| shard.contains(k)).count();
     let bar = progress_bar(total, estimator.name(), args.quiet);
@@ -174,6 +183,48 @@ fn run_one(args: RunArgs) -> anyhow::Result<Completion> {
     bar.finish();
     let name = estimator.name().to_string();
     let metrics = write_outputs(&args.out, &name, &records, first.as_ref())?;
+    if !args.quiet {
+        print!("{}", metrics.tables());
+        eprintln!("outputs in {}", args.out.display());
+    }
+    Ok(Completion::Done)
+}
+
+/// A KLT campaign: the frames generated or read from `--input`, whose `scene.toml` then rebuilds
+/// the scene for the truth motion (its meshes and body attitudes).
+fn run_klt(args: &RunArgs, shard: Shard) -> anyhow::Result<Completion> {
+    let folder_scene = match &args.input {
+        Some(dir) => {
+            let toml_path = dir.join("scene.toml");
+            let text = std::fs::read_to_string(&toml_path).with_context(|| {
+                format!(
+                    "reading {} (a KLT campaign's truth motion needs the scene that made the \
+                     frames)",
+                    toml_path.display()
+                )
+            })?;
+            let config = toml::from_str(&text)
+                .with_context(|| format!("parsing {}", toml_path.display()))?;
+            Some(SceneGenerator::new(config)?)
+        }
+        None => None,
+    };
+    let source = match &args.input {
+        Some(dir) => FrameSource::folder(dir)?,
+        None => FrameSource::Generated(Box::new(SceneGenerator::new(args.scene.config()?)?)),
+    };
+    let scene = folder_scene
+        .as_ref()
+        .or(source.generator())
+        .context("no scene to take the truth motion from")?;
+    let total = (0..source.len().saturating_sub(1))
+        .filter(|&k| shard.contains(k))
+        .count();
+    let bar = progress_bar(total, "klt", args.quiet);
+    let settings = clamb_core::IpswSettings::default();
+    let (pairs, features) = klt::run(&source, scene, &settings, shard, |_| bar.inc(1))?;
+    bar.finish();
+    let metrics = klt::write_outputs(&args.out, "klt", &pairs, &features)?;
     if !args.quiet {
         print!("{}", metrics.tables());
         eprintln!("outputs in {}", args.out.display());

@@ -12,7 +12,9 @@ use super::common::Completion;
 
 use crate::imageio::{write_pgm, write_png};
 use ipu_scene::photometry::Reflectance;
-use ipu_scene::scenario::{FlybyConfig, HoverConfig, MonteCarloConfig, Trajectory};
+use ipu_scene::scenario::{
+    CloseApproachConfig, FlybyConfig, HoverConfig, MonteCarloConfig, Trajectory,
+};
 use ipu_scene::{FrameTruth, SceneConfig, SceneGenerator};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -21,6 +23,9 @@ pub enum Scenario {
     Flyby,
     /// 30 km hover at 45 deg phase, 60 frames 10 min apart.
     Hover,
+    /// Close approach for feature tracking: Didymos fills the field of view, the range going
+    /// 7 -> 3.5 -> 7 km in steps of 1.5 % a frame, 2 s apart, 200 frames.
+    CloseApproach,
     /// Random geometry, illumination and camera errors per frame.
     MonteCarlo,
 }
@@ -68,6 +73,9 @@ impl SceneArgs {
                 trajectory: match self.scenario {
                     Scenario::Flyby => Trajectory::Flyby(FlybyConfig::default()),
                     Scenario::Hover => Trajectory::Hover(HoverConfig::default()),
+                    Scenario::CloseApproach => {
+                        Trajectory::CloseApproach(CloseApproachConfig::default())
+                    }
                     Scenario::MonteCarlo => Trajectory::MonteCarlo(MonteCarloConfig::default()),
                 },
                 ..SceneConfig::default()
@@ -77,6 +85,7 @@ impl SceneArgs {
             match &mut config.trajectory {
                 Trajectory::Flyby(c) => c.frames = n,
                 Trajectory::Hover(c) => c.frames = n,
+                Trajectory::CloseApproach(c) => c.frames = n,
                 Trajectory::MonteCarlo(c) => c.frames = n,
             }
         }

@@ -33,6 +33,7 @@ use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, Normal};
 use thiserror::Error;
 
+use crate::stats::percentile;
 use clamb_core::Vec3;
 use ipu_client::{ClientError, DEFAULT_PART_LEN, Outcome, ProcessRequest};
 use ipu_scene::camera::Camera;
@@ -641,15 +642,6 @@ fn mean(v: &[f64]) -> f64 {
 
 fn max(v: &[f64]) -> f64 {
     v.iter().copied().fold(f64::NEG_INFINITY, f64::max)
-}
-
-/// Nearest-rank percentile of sorted values.
-fn percentile(sorted: &[f64], p: f64) -> Option<f64> {
-    if sorted.is_empty() {
-        return None;
-    }
-    let rank = (p * sorted.len() as f64).ceil() as usize;
-    Some(sorted[rank.clamp(1, sorted.len()) - 1])
 }
 
 fn progress_bar(visible: bool, steps: usize) -> indicatif::ProgressBar {
