@@ -125,6 +125,11 @@ impl GrayImage {
         &self.pixels
     }
 
+    /// The pixel buffer, for reuse.
+    pub fn into_pixels(self) -> Vec<u16> {
+        self.pixels
+    }
+
     /// The pixel samples as the image record carries them (ICD ST[13]): one byte per pixel for
     /// 8-bit, two big-endian bytes for 16-bit. PGM files store them the same way.
     pub fn sample_bytes(&self) -> Vec<u8> {

@@ -12,6 +12,13 @@
 //! algorithm's settings differ from the last request's (the old plan is dropped first, so two
 //! never hold memory at once). A request on an unchanged plan allocates nothing.
 //!
+//! Calibration: CLAMB applies all of it (bias, gain, defective pixels). KLT sees the images with
+//! the defective pixels replaced by the median of their good 8-neighbours (as CLAMB's
+//! preprocessing does), when every listed pixel is inside the images: a hot or cold pixel is a
+//! sharp corner fixed to the detector, which the tracker would select and follow at zero motion.
+//! The corrected copies live in buffers kept across requests. The centre of brightness runs on
+//! the image as given.
+//!
 //! The camera: `settings.clamb.camera` is the camera of every algorithm. The centre of brightness
 //! takes its focal length from it ([`CameraConfig::focal_length`](crate::config::CameraConfig::focal_length)),
 //! in place of its own `focal_length_px`.
@@ -242,6 +249,62 @@ pub struct Ipsw {
     clamb: Option<Clamb>,
     cob: Option<CobProcessor>,
     klt: Option<KltTracker>,
+    /// KLT's defect-corrected copies of the reference and current images.
+    klt_defects: DefectScratch,
+}
+
+/// The defective pixels as sorted row-major indices for one image size, and the buffers the
+/// corrected images are made in (rebuilt only when the size changes).
+#[derive(Debug, Default)]
+struct DefectScratch {
+    size: (usize, usize),
+    /// Every listed pixel is inside images of `size`.
+    inside: bool,
+    sorted_bad: Vec<usize>,
+    replacements: Vec<f32>,
+    buffers: [Vec<u16>; 2],
+}
+
+impl DefectScratch {
+    /// Readies the indices of `bad_pixels` for `width` x `height` images; false when there are
+    /// none or one is outside.
+    fn prepare(&mut self, bad_pixels: &[(usize, usize)], width: usize, height: usize) -> bool {
+        if self.size != (width, height) {
+            self.size = (width, height);
+            self.inside = bad_pixels.iter().all(|&(x, y)| x < width && y < height);
+            self.sorted_bad = bad_pixels.iter().map(|&(x, y)| y * width + x).collect();
+            self.sorted_bad.sort_unstable();
+            self.sorted_bad.dedup();
+            self.replacements = vec![0.0; self.sorted_bad.len()];
+        }
+        self.inside && !self.sorted_bad.is_empty()
+    }
+
+    /// `image` (of the prepared size) with the defective pixels replaced, in buffer `slot`.
+    fn corrected(&mut self, slot: usize, image: &GrayImage) -> Option<GrayImage> {
+        let (w, h) = (image.width(), image.height());
+        // Neighbours as they are: KLT takes no bias or gain.
+        crate::preprocess::bad_pixel_replacements(
+            image,
+            &Calibration::identity(),
+            &self.sorted_bad,
+            &mut self.replacements,
+        );
+        let mut pixels = std::mem::take(&mut self.buffers[slot]);
+        pixels.clear();
+        pixels.extend_from_slice(image.pixels());
+        for (&index, &value) in self.sorted_bad.iter().zip(&self.replacements) {
+            pixels[index] = value.round() as u16;
+        }
+        GrayImage::new(w, h, image.bit_depth(), pixels).ok()
+    }
+
+    /// Takes an image's buffer back for the next request.
+    fn keep(&mut self, slot: usize, image: Option<GrayImage>) {
+        if let Some(image) = image {
+            self.buffers[slot] = image.into_pixels();
+        }
+    }
 }
 
 impl Ipsw {
@@ -251,8 +314,9 @@ impl Ipsw {
     }
 
     /// An IP-SW whose CLAMB preprocessing applies `calibration` (at full resolution: CLAMB
-    /// requests on images of another size fail with [`IpswError::ClambPlan`]). The centre of
-    /// brightness and KLT run on the images as given.
+    /// requests on images of another size fail with [`IpswError::ClambPlan`]) and whose KLT
+    /// replaces its defective pixels (see the module documentation). The centre of brightness
+    /// runs on the images as given.
     pub fn with_calibration(calibration: Calibration) -> Self {
         Self {
             calibration,
@@ -336,7 +400,21 @@ impl Ipsw {
             |k| k.config() == config && k.size() == (width, height),
             || KltTracker::new(width, height, config.clone()),
         )?;
-        Ok(klt.process(reference, request.image, cancel)?)
+        let defects = &mut self.klt_defects;
+        let correct = (reference.width(), reference.height()) == (width, height)
+            && defects.prepare(&self.calibration.bad_pixels, width, height);
+        let fixed_reference = correct.then(|| defects.corrected(0, reference)).flatten();
+        let fixed_current = correct
+            .then(|| defects.corrected(1, request.image))
+            .flatten();
+        let report = klt.process(
+            fixed_reference.as_ref().unwrap_or(reference),
+            fixed_current.as_ref().unwrap_or(request.image),
+            cancel,
+        );
+        defects.keep(0, fixed_reference);
+        defects.keep(1, fixed_current);
+        Ok(report?)
     }
 }
 

@@ -429,3 +429,72 @@ fn bad_requests_are_typed_errors_and_change_nothing() {
     assert_eq!(IpswError::from(CobError::Cancelled), IpswError::Cancelled);
     assert_eq!(IpswError::from(KltError::Cancelled), IpswError::Cancelled);
 }
+
+#[test]
+fn klt_tracks_through_the_calibrations_defective_pixels() {
+    let cancel = CancelToken::new();
+    let shift = (0.8, 1.3);
+    // Hot and cold pixels fixed to the detector, in both images.
+    let defects = [
+        (60, 70),
+        (200, 150),
+        (310, 95),
+        (123, 321),
+        (250, 260),
+        (90, 200),
+    ];
+    let with_defects = |image: GrayImage| {
+        let mut pixels = image.pixels().to_vec();
+        for (k, &(x, y)) in defects.iter().enumerate() {
+            pixels[y * SIZE + x] = if k % 2 == 0 { 255 } else { 0 };
+        }
+        GrayImage::new(SIZE, SIZE, clamb_core::BitDepth::Eight, pixels).unwrap()
+    };
+    let reference = with_defects(texture(SIZE, 0.0, 0.0));
+    let current = with_defects(texture(SIZE, shift.0, shift.1));
+    let settings = IpswSettings::default();
+    let request = IpswRequest {
+        reference: Some(&reference),
+        ..IpswRequest::new(Algorithm::Klt, Target::Didymos, &current, &settings)
+    };
+    // How many features sit on a defect, and how many tracks whose window holds one miss the
+    // true shift by 0.1 px (the image borders, where the texture moves in, are left out).
+    let near = |x: f32, y: f32, reach: f32| {
+        defects
+            .iter()
+            .any(|&(dx, dy)| (x - dx as f32).abs() <= reach && (y - dy as f32).abs() <= reach)
+    };
+    let score = |report: IpswReport<'_>| {
+        let IpswReport::Klt(r) = report else {
+            panic!("{report:?}")
+        };
+        let on_defect = r
+            .selected
+            .iter()
+            .filter(|f| near(f.x_ref, f.y_ref, 2.0))
+            .count();
+        let wrong = r
+            .features
+            .iter()
+            .filter(|f| near(f.x_ref, f.y_ref, 12.0))
+            .filter(|f| {
+                let (dx, dy) = (f.x - f.x_ref, f.y - f.y_ref);
+                (f64::from(dx) - shift.0).hypot(f64::from(dy) - shift.1) > 0.1
+            })
+            .count();
+        (on_defect, wrong, r.features.len())
+    };
+    let (on_defect, _, _) = score(Ipsw::new().process(&request, &cancel).unwrap());
+    assert!(on_defect > 0, "the defects are corners the tracker selects");
+    let calibration = clamb_core::Calibration {
+        bad_pixels: defects.to_vec(),
+        ..clamb_core::Calibration::identity()
+    };
+    let mut ipsw = Ipsw::with_calibration(calibration);
+    let (on_defect, wrong, tracked) = score(ipsw.process(&request, &cancel).unwrap());
+    assert_eq!((on_defect, wrong), (0, 0), "{tracked} tracked");
+    assert!(tracked >= 100, "{tracked}");
+    // The corrected copies reuse their buffers.
+    let (_, n) = allocations_during(|| ipsw.process(&request, &cancel).map(untimed).is_ok());
+    assert_eq!(n, 0);
+}

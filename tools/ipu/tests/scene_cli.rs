@@ -183,3 +183,87 @@ fn scene_then_replay_gives_the_error_table_against_the_scene_truth() {
         "{errors}"
     );
 }
+
+/// A close approach written with its true motion, then KLT over it: issue 15's goals (at least
+/// 90 % of the features with truth tracked, error median at most 0.1 px and 95th percentile at
+/// most 0.3 px against the true motion, every outlier flagged) hold on its frame pairs.
+#[test]
+fn close_approach_motion_files_and_klt_campaign_meet_the_goal() {
+    use ipu_scene::motion::{FlowMap, true_position};
+    use ipu_tools::campaign::klt::{GOAL_MEDIAN_PX, GOAL_P95_PX, GOAL_TRACKED_FRACTION};
+
+    let dir = tempfile::tempdir().unwrap();
+    let scene_dir = dir.path().join("close");
+    let scene_arg = scene_dir.to_str().unwrap();
+    scene(&[
+        "--scenario",
+        "close-approach",
+        "--frames",
+        "6",
+        "--motion",
+        "--quiet",
+        "--out",
+        scene_arg,
+    ]);
+    // One flow map per pair, each the true motion the scene crate computes.
+    let config: SceneConfig =
+        toml::from_str(&std::fs::read_to_string(scene_dir.join("scene.toml")).unwrap()).unwrap();
+    let generator = ipu_scene::SceneGenerator::new(config).unwrap();
+    let (first, second) = (
+        generator.surface_view(2).unwrap(),
+        generator.surface_view(3).unwrap(),
+    );
+    let flow = FlowMap::from_flo(&std::fs::read(scene_dir.join("motion/flow_00002.flo")).unwrap())
+        .unwrap();
+    assert!(!scene_dir.join("motion/flow_00005.flo").exists());
+    let mut known = 0;
+    for (x, y) in [(100, 100), (509, 509), (900, 300), (300, 900), (700, 700)] {
+        if let Ok(q) = true_position(&first, &second, [x as f64, y as f64]) {
+            let f = flow.at(x, y).expect("known where the truth is");
+            assert!((f64::from(f[0]) - (q[0] - x as f64)).abs() < 1e-3);
+            assert!((f64::from(f[1]) - (q[1] - y as f64)).abs() < 1e-3);
+            known += 1;
+        }
+    }
+    assert!(known >= 3, "{known}");
+
+    let out = dir.path().join("klt");
+    campaign(&[
+        "--input",
+        scene_arg,
+        "--algorithm",
+        "klt",
+        "--quiet",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let metrics: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("metrics.json")).unwrap()).unwrap();
+    let value = |path: &[&str]| {
+        path.iter()
+            .fold(&metrics, |v, k| &v[*k])
+            .as_f64()
+            .unwrap_or_else(|| panic!("{path:?} in {metrics}"))
+    };
+    assert_eq!(value(&["pairs"]), 5.0);
+    assert!(value(&["features_with_truth"]) >= 300.0, "{metrics}");
+    assert!(
+        value(&["tracked_fraction"]) >= GOAL_TRACKED_FRACTION,
+        "{metrics}"
+    );
+    assert!(
+        value(&["error_px", "median"]) <= GOAL_MEDIAN_PX,
+        "{metrics}"
+    );
+    assert!(value(&["error_px", "p95"]) <= GOAL_P95_PX, "{metrics}");
+    assert_eq!(value(&["outliers", "unflagged"]), 0.0, "{metrics}");
+    for name in [
+        "pairs.csv",
+        "features.csv",
+        "tables.md",
+        "klt_error.png",
+        "klt_tracked.png",
+    ] {
+        assert!(out.join(name).exists(), "{name}");
+    }
+}

@@ -31,6 +31,7 @@ use ipu_scene::SceneGenerator;
 use ipu_scene::motion::{NoMotionTruth, SurfaceView, true_position};
 use serde::{Deserialize, Serialize};
 
+use super::estimators::clamb_calibration;
 use super::metrics::TimeStats;
 use super::{CampaignError, FrameSource, Shard, plots};
 use crate::stats::percentile;
@@ -99,8 +100,9 @@ pub struct PairRecord {
 }
 
 /// Runs the IP-SW's KLT with `settings` over the consecutive pairs of `source` whose first frame
-/// is in `shard`; `scene` gives the truth (the generator of `source`'s frames). Calls `progress`
-/// after each pair.
+/// is in `shard`; `scene` gives the truth (the generator of `source`'s frames) and the detector's
+/// defective pixels, which the IP-SW replaces as the IPU does with its calibration. Calls
+/// `progress` after each pair.
 pub fn run(
     source: &FrameSource,
     scene: &SceneGenerator,
@@ -115,7 +117,7 @@ pub fn run(
             source.len()
         )));
     }
-    let mut ipsw = Ipsw::new();
+    let mut ipsw = Ipsw::with_calibration(clamb_calibration(scene.calibration()));
     let mut pairs = Vec::new();
     let mut features = Vec::new();
     // The second frame of a pair is the first of the next one.

@@ -1,6 +1,8 @@
 //! `ipu scene`: writes a synthetic Didymos scenario to a folder: one image per frame, `truth.jsonl`
 //! (one [`FrameTruth`] per line), the detector calibration (`bias.f32`, `gain.f32`,
-//! `calibration.json`, `bad_pixels.csv`) and the effective configuration (`scene.toml`).
+//! `calibration.json`, `bad_pixels.csv`), the effective configuration (`scene.toml`) and, with
+//! `--motion`, the true image motion from each frame to the next (`motion/flow_NNNNN.flo`,
+//! [`ipu_scene::motion::FlowMap`]).
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -11,6 +13,7 @@ use clap::ValueEnum;
 use super::common::Completion;
 
 use crate::imageio::{write_pgm, write_png};
+use ipu_scene::motion::FlowMap;
 use ipu_scene::photometry::Reflectance;
 use ipu_scene::scenario::{
     CloseApproachConfig, FlybyConfig, HoverConfig, MonteCarloConfig, Trajectory,
@@ -118,6 +121,11 @@ pub struct Args {
     /// Print the effective configuration as TOML and exit.
     #[arg(long)]
     pub print_config: bool,
+    /// Also write the true motion of every pixel from frame N to frame N + 1 as
+    /// `motion/flow_NNNNN.flo` (Middlebury optical-flow format; 1e10 where the surface point is
+    /// not seen, lit, in both frames).
+    #[arg(long)]
+    pub motion: bool,
 }
 
 /// A progress bar for `n` frames (hidden when `quiet`, or when stderr is not a terminal).
@@ -149,7 +157,32 @@ pub fn run(args: Args) -> anyhow::Result<Completion> {
     std::fs::write(args.out.join("scene.toml"), &toml_text)?;
     generator.calibration().write(&args.out)?;
     write_frames(&generator, &args.out, args.format, args.quiet)?;
+    if args.motion {
+        write_motion(&generator, &args.out, args.quiet)?;
+    }
     Ok(Completion::Done)
+}
+
+/// `motion/flow_NNNNN.flo`: the true motion of every pixel of frame N into frame N + 1.
+fn write_motion(generator: &SceneGenerator, out: &Path, quiet: bool) -> anyhow::Result<()> {
+    let dir = out.join("motion");
+    std::fs::create_dir_all(&dir).with_context(|| format!("creating {}", dir.display()))?;
+    let pairs = generator.frame_count().saturating_sub(1);
+    let bar = progress_bar(pairs, "motion", quiet);
+    let mut first = generator.surface_view(0)?;
+    for index in 0..pairs {
+        let second = generator.surface_view(index + 1)?;
+        let path = dir.join(format!("flow_{index:05}.flo"));
+        std::fs::write(&path, FlowMap::between(&first, &second).to_flo())
+            .with_context(|| format!("writing {}", path.display()))?;
+        first = second;
+        bar.inc(1);
+    }
+    bar.finish();
+    if !quiet {
+        eprintln!("{pairs} flow maps written to {}", dir.display());
+    }
+    Ok(())
 }
 
 fn write_frames(
