@@ -16,9 +16,9 @@ use crate::imageio::{write_pgm, write_png};
 use ipu_scene::motion::FlowMap;
 use ipu_scene::photometry::Reflectance;
 use ipu_scene::scenario::{
-    CloseApproachConfig, FlybyConfig, HoverConfig, MonteCarloConfig, Trajectory,
+    CloseApproachConfig, FlybyConfig, HoverConfig, MonteCarloConfig, MutualEventsConfig, Trajectory,
 };
-use ipu_scene::{FrameTruth, SceneConfig, SceneGenerator};
+use ipu_scene::{FrameTruth, SceneConfig, SceneGenerator, ShapeSource};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum Scenario {
@@ -29,6 +29,10 @@ pub enum Scenario {
     /// Close approach for feature tracking: Didymos fills the field of view, the range going
     /// 7 -> 3.5 -> 7 km in steps of 1.5 % a frame, 2 s apart, 200 frames.
     CloseApproach,
+    /// Dimorphos over three orbits from 22 km near the orbit plane, 50 deg phase, 600 frames:
+    /// beside Didymos' limb, in front of it, behind it, its shadow on it; 15 % of the frames with
+    /// Didymos cut by the image border.
+    MutualEvents,
     /// Random geometry, illumination and camera errors per frame.
     MonteCarlo,
 }
@@ -60,6 +64,11 @@ pub struct SceneArgs {
     /// Sub-samples per pixel side (1 to 4).
     #[arg(long)]
     pub supersampling: Option<usize>,
+    /// Smooth ellipsoids of the bodies' extents and sizes instead of the rough procedural
+    /// shapes (ridge, craters, boulders): what the other body does to an algorithm, apart from
+    /// what the shape does.
+    #[arg(long)]
+    pub smooth_bodies: bool,
 }
 
 impl SceneArgs {
@@ -79,17 +88,26 @@ impl SceneArgs {
                     Scenario::CloseApproach => {
                         Trajectory::CloseApproach(CloseApproachConfig::default())
                     }
+                    Scenario::MutualEvents => {
+                        Trajectory::MutualEvents(MutualEventsConfig::default())
+                    }
                     Scenario::MonteCarlo => Trajectory::MonteCarlo(MonteCarloConfig::default()),
                 },
                 ..SceneConfig::default()
             },
         };
         if let Some(n) = self.frames {
-            match &mut config.trajectory {
-                Trajectory::Flyby(c) => c.frames = n,
-                Trajectory::Hover(c) => c.frames = n,
-                Trajectory::CloseApproach(c) => c.frames = n,
-                Trajectory::MonteCarlo(c) => c.frames = n,
+            *config.trajectory.frames_mut() = n;
+        }
+        if self.smooth_bodies {
+            for body in [&mut config.didymos, &mut config.dimorphos] {
+                match &mut body.shape {
+                    ShapeSource::Procedural(shape) => *shape = shape.smoothed(),
+                    ShapeSource::Obj { path, .. } => anyhow::bail!(
+                        "--smooth-bodies needs procedural shapes, not the mesh {}",
+                        path.display()
+                    ),
+                }
             }
         }
         if let Some(seed) = self.seed {
