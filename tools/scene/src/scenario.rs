@@ -337,6 +337,32 @@ fn pointing(position: Vec3, sun: Vec3, sun_azimuth: f64, offset: [f64; 2], focal
     nominal.mul(&Mat3::between(Vec3::new(0.0, 0.0, 1.0), v).transpose())
 }
 
+/// Frame `index` at `time_s`, seen from `position` with the nominal `camera` pointed at Didymos,
+/// the Sun at `sun_azimuth_deg` in the image, Didymos `offset` px from the principal point.
+fn aimed(
+    index: usize,
+    time_s: f64,
+    position: Vec3,
+    sun: Vec3,
+    sun_azimuth_deg: f64,
+    offset: [f64; 2],
+    camera: &Camera,
+) -> FrameGeometry {
+    FrameGeometry {
+        index,
+        time_s,
+        camera_position: position,
+        attitude: pointing(
+            position,
+            sun,
+            sun_azimuth_deg.to_radians(),
+            offset,
+            camera.focal_px,
+        ),
+        camera: *camera,
+    }
+}
+
 /// The viewing direction (from Didymos towards the camera) at phase `phase` from the Sun. With
 /// `tilt` zero it lies in the plane of the Sun and the equator (Dimorphos' orbit seen edge-on);
 /// `tilt` turns that plane about the Sun direction towards the pole.
@@ -481,19 +507,15 @@ impl Trajectory {
                     } else {
                         [normal(&mut rng, c.jitter_px), normal(&mut rng, c.jitter_px)]
                     };
-                    frames.push(FrameGeometry {
-                        index: i,
-                        time_s: i as f64 * c.interval_s,
-                        camera_position: position,
-                        attitude: pointing(
-                            position,
-                            sun,
-                            c.sun_azimuth_deg.to_radians(),
-                            offset,
-                            camera.focal_px,
-                        ),
-                        camera: *camera,
-                    });
+                    frames.push(aimed(
+                        i,
+                        i as f64 * c.interval_s,
+                        position,
+                        sun,
+                        c.sun_azimuth_deg,
+                        offset,
+                        camera,
+                    ));
                 }
             }
             Trajectory::Hover(c) => {
@@ -502,19 +524,15 @@ impl Trajectory {
                         .scale(c.range_km * 1e3);
                 for i in 0..n {
                     let offset = [normal(&mut rng, c.jitter_px), normal(&mut rng, c.jitter_px)];
-                    frames.push(FrameGeometry {
-                        index: i,
-                        time_s: i as f64 * c.interval_s,
-                        camera_position: position,
-                        attitude: pointing(
-                            position,
-                            sun,
-                            c.sun_azimuth_deg.to_radians(),
-                            offset,
-                            camera.focal_px,
-                        ),
-                        camera: *camera,
-                    });
+                    frames.push(aimed(
+                        i,
+                        i as f64 * c.interval_s,
+                        position,
+                        sun,
+                        c.sun_azimuth_deg,
+                        offset,
+                        camera,
+                    ));
                 }
             }
             Trajectory::CloseApproach(c) => {
@@ -523,19 +541,15 @@ impl Trajectory {
                 for i in 0..n {
                     let position = direction.scale(c.range_m(i));
                     let offset = [normal(&mut rng, c.jitter_px), normal(&mut rng, c.jitter_px)];
-                    frames.push(FrameGeometry {
-                        index: i,
-                        time_s: i as f64 * c.interval_s,
-                        camera_position: position,
-                        attitude: pointing(
-                            position,
-                            sun,
-                            c.sun_azimuth_deg.to_radians(),
-                            offset,
-                            camera.focal_px,
-                        ),
-                        camera: *camera,
-                    });
+                    frames.push(aimed(
+                        i,
+                        i as f64 * c.interval_s,
+                        position,
+                        sun,
+                        c.sun_azimuth_deg,
+                        offset,
+                        camera,
+                    ));
                 }
             }
             Trajectory::MutualEvents(c) => {
@@ -564,19 +578,15 @@ impl Trajectory {
                         };
                         offset = [centre[0] - camera.cx, centre[1] - camera.cy];
                     }
-                    frames.push(FrameGeometry {
-                        index: i,
-                        time_s: i as f64 * step,
-                        camera_position: position,
-                        attitude: pointing(
-                            position,
-                            sun,
-                            c.sun_azimuth_deg.to_radians(),
-                            offset,
-                            camera.focal_px,
-                        ),
-                        camera: *camera,
-                    });
+                    frames.push(aimed(
+                        i,
+                        i as f64 * step,
+                        position,
+                        sun,
+                        c.sun_azimuth_deg,
+                        offset,
+                        camera,
+                    ));
                 }
             }
             Trajectory::MonteCarlo(c) => {
